@@ -1,0 +1,1 @@
+"""Contact-selection agents (in progress: see the issues)."""

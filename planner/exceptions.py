@@ -1,0 +1,142 @@
+"""Exception types of the planner.
+
+Every exception says what failed and keeps the evidence (the problem, the offending name or
+value) as attributes, so that a failure can be investigated after the fact.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from typing import Any
+
+
+class PlannerError(Exception):
+    """Base class of every error raised by the planner."""
+
+
+class RobotNotFound(PlannerError, KeyError):
+    """An unknown robot name was asked for."""
+
+    def __init__(self, name: str, valid: Iterable[str]):
+        self.name = name
+        self.valid = tuple(valid)
+        super().__init__(f"unknown robot {name!r}; valid robots: {', '.join(self.valid)}")
+
+    def __str__(self) -> str:  # KeyError would quote the message
+        return self.args[0]
+
+
+class LimbNotFound(PlannerError, KeyError):
+    """An unknown limb name was asked for."""
+
+    def __init__(self, name: str, valid: Iterable[str]):
+        self.name = name
+        self.valid = tuple(valid)
+        super().__init__(f"unknown limb {name!r}; valid limbs: {', '.join(self.valid)}")
+
+    def __str__(self) -> str:
+        return self.args[0]
+
+
+class FrameNotFound(PlannerError, KeyError):
+    """An unknown frame (URDF link or Pinocchio frame) was asked for."""
+
+    def __init__(self, name: str, valid: Iterable[str]):
+        self.name = name
+        self.valid = tuple(valid)
+        super().__init__(f"unknown frame {name!r}; valid frames: {', '.join(self.valid)}")
+
+    def __str__(self) -> str:
+        return self.args[0]
+
+
+class SolverNotFound(PlannerError, ValueError):
+    """A QP solver that is unknown or not installed was named."""
+
+    def __init__(self, name: str, available: Iterable[str]):
+        self.name = name
+        self.available = tuple(available)
+        super().__init__(
+            f"QP solver {name!r} is not available; installed solvers: {', '.join(self.available)}"
+        )
+
+
+class InvalidInput(PlannerError, ValueError):
+    """An argument is malformed: wrong shape, NaN or infinite, out of range."""
+
+    def __init__(self, field: str, value: Any, reason: str):
+        self.field = field
+        self.value = value
+        self.reason = reason
+        super().__init__(f"invalid {field}: {reason} (got {value!r})")
+
+
+class NoSolutionFound(PlannerError):
+    """A QP had no solution, or its solution failed the residual checks.
+
+    Attributes:
+        problem: the ``qpsolvers.Problem`` that was solved, for investigation.
+        solution: the ``qpsolvers.Solution`` (may be ``None``).
+        reason: what failed.
+    """
+
+    def __init__(self, reason: str, problem: Any = None, solution: Any = None):
+        self.reason = reason
+        self.problem = problem
+        self.solution = solution
+        super().__init__(reason)
+
+
+class InfeasibleStance(NoSolutionFound):
+    """No contact wrenches hold the robot in static equilibrium within the contact limits."""
+
+
+class IKNotConverged(PlannerError):
+    """Inverse kinematics did not reach its targets.
+
+    Attributes:
+        q: the last configuration reached [Pinocchio configuration].
+        errors: remaining task errors by task name ([m] for positions, [rad] for rotations).
+        iterations: iterations spent.
+    """
+
+    def __init__(self, message: str, q: Any = None, errors: dict | None = None, iterations=0):
+        self.q = q
+        self.errors = dict(errors or {})
+        self.iterations = iterations
+        super().__init__(message)
+
+
+class UnreachableContact(IKNotConverged):
+    """A contact target lies beyond what the limb can reach."""
+
+
+class BacktrackingExhausted(PlannerError):
+    """The motion sequencer ran out of candidates or budget."""
+
+
+class SceneError(PlannerError, ValueError):
+    """A scene description is malformed.
+
+    Attributes:
+        path: the file it came from (or ``None`` for an in-memory scene).
+        field: the dotted path of the offending field, e.g. ``bodies[3].size``.
+    """
+
+    def __init__(self, field: str, reason: str, path: str | None = None):
+        self.field = field
+        self.reason = reason
+        self.path = path
+        where = f"{path}: " if path else ""
+        super().__init__(f"{where}{field}: {reason}")
+
+
+class PlanFormatError(PlannerError, ValueError):
+    """A plan file is malformed (names the file and the field)."""
+
+    def __init__(self, field: str, reason: str, path: str | None = None):
+        self.field = field
+        self.reason = reason
+        self.path = path
+        where = f"{path}: " if path else ""
+        super().__init__(f"{where}{field}: {reason}")

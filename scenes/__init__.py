@@ -1,0 +1,1 @@
+"""Scenes: environment bodies and contact-state candidates for the planner."""
