@@ -116,7 +116,7 @@ class Box:
 
 @dataclass(frozen=True)
 class Cylinder:
-    """A cylinder of ``radius`` and ``length`` [m] along its local z axis, centred at ``position``."""
+    """A cylinder of ``radius``, ``length`` [m] along its local z axis, centred at ``position``."""
 
     radius: float
     length: float

@@ -19,6 +19,7 @@ Pinocchio's order of the actuated velocity coordinates (``model.idx_vs`` minus t
 
 from __future__ import annotations
 
+import itertools
 import sysconfig
 from dataclasses import dataclass
 from functools import cache
@@ -96,17 +97,44 @@ PROFILES: dict[str, RobotSpec] = {
         limbs=(
             # Grasp point between the fingers, 10 cm along the gripper's approach axis (-z of
             # gripper_*_base_link); the fingers close along y, so a bar lies along contact x.
-            LimbSpec("right_hand", "hand", "gripper_right_base_link", (0.0, 0.0, -0.10), _I3,
-                     "arm_right_1_joint", (0.03, 0.03)),
-            LimbSpec("left_hand", "hand", "gripper_left_base_link", (0.0, 0.0, -0.10), _I3,
-                     "arm_left_1_joint", (0.03, 0.03)),
-            LimbSpec("right_foot", "foot", "right_sole_link", (0.0, 0.0, 0.0), _I3,
-                     "leg_right_1_joint", (0.105, 0.065)),
-            LimbSpec("left_foot", "foot", "left_sole_link", (0.0, 0.0, 0.0), _I3,
-                     "leg_left_1_joint", (0.105, 0.065)),
+            LimbSpec(
+                "right_hand",
+                "hand",
+                "gripper_right_base_link",
+                (0.0, 0.0, -0.10),
+                _I3,
+                "arm_right_1_joint",
+                (0.03, 0.03),
+            ),
+            LimbSpec(
+                "left_hand",
+                "hand",
+                "gripper_left_base_link",
+                (0.0, 0.0, -0.10),
+                _I3,
+                "arm_left_1_joint",
+                (0.03, 0.03),
+            ),
+            LimbSpec(
+                "right_foot",
+                "foot",
+                "right_sole_link",
+                (0.0, 0.0, 0.0),
+                _I3,
+                "leg_right_1_joint",
+                (0.105, 0.065),
+            ),
+            LimbSpec(
+                "left_foot",
+                "foot",
+                "left_sole_link",
+                (0.0, 0.0, 0.0),
+                _I3,
+                "leg_left_1_joint",
+                (0.105, 0.065),
+            ),
         ),
-        locked_joints=("gripper_left_joint", "gripper_right_joint", "head_1_joint",
-                       "head_2_joint"),
+        locked_joints=("gripper_left_joint", "gripper_right_joint", "head_1_joint", "head_2_joint"),
     ),
     "g1": RobotSpec(
         name="g1",
@@ -114,22 +142,55 @@ PROFILES: dict[str, RobotSpec] = {
         srdf=None,
         reference_posture=None,
         limbs=(
-            LimbSpec("right_hand", "hand", "right_wrist_yaw_link", (0.06, -0.003, 0.0),
-                     _G1_HAND_R, "right_shoulder_pitch_joint", (0.02, 0.02)),
-            LimbSpec("left_hand", "hand", "left_wrist_yaw_link", (0.06, 0.003, 0.0),
-                     _G1_HAND_R, "left_shoulder_pitch_joint", (0.02, 0.02)),
-            LimbSpec("right_foot", "foot", "right_ankle_roll_link", (0.035, 0.0, -0.035), _I3,
-                     "right_hip_pitch_joint", (0.085, 0.03)),
-            LimbSpec("left_foot", "foot", "left_ankle_roll_link", (0.035, 0.0, -0.035), _I3,
-                     "left_hip_pitch_joint", (0.085, 0.03)),
+            LimbSpec(
+                "right_hand",
+                "hand",
+                "right_wrist_yaw_link",
+                (0.06, -0.003, 0.0),
+                _G1_HAND_R,
+                "right_shoulder_pitch_joint",
+                (0.02, 0.02),
+            ),
+            LimbSpec(
+                "left_hand",
+                "hand",
+                "left_wrist_yaw_link",
+                (0.06, 0.003, 0.0),
+                _G1_HAND_R,
+                "left_shoulder_pitch_joint",
+                (0.02, 0.02),
+            ),
+            LimbSpec(
+                "right_foot",
+                "foot",
+                "right_ankle_roll_link",
+                (0.035, 0.0, -0.035),
+                _I3,
+                "right_hip_pitch_joint",
+                (0.085, 0.03),
+            ),
+            LimbSpec(
+                "left_foot",
+                "foot",
+                "left_ankle_roll_link",
+                (0.035, 0.0, -0.035),
+                _I3,
+                "left_hip_pitch_joint",
+                (0.085, 0.03),
+            ),
         ),
         locked_joints=(),
         posture_overrides=(
-            ("left_hip_pitch_joint", -0.3), ("left_knee_joint", 0.6),
-            ("left_ankle_pitch_joint", -0.3), ("right_hip_pitch_joint", -0.3),
-            ("right_knee_joint", 0.6), ("right_ankle_pitch_joint", -0.3),
-            ("left_elbow_joint", 0.6), ("right_elbow_joint", 0.6),
-            ("left_shoulder_roll_joint", 0.2), ("right_shoulder_roll_joint", -0.2),
+            ("left_hip_pitch_joint", -0.3),
+            ("left_knee_joint", 0.6),
+            ("left_ankle_pitch_joint", -0.3),
+            ("right_hip_pitch_joint", -0.3),
+            ("right_knee_joint", 0.6),
+            ("right_ankle_pitch_joint", -0.3),
+            ("left_elbow_joint", 0.6),
+            ("right_elbow_joint", 0.6),
+            ("left_shoulder_roll_joint", 0.2),
+            ("right_shoulder_roll_joint", -0.2),
         ),
     ),
 }
@@ -243,7 +304,7 @@ class Robot:
         d = m.createData()
         pin.framesForwardKinematics(m, d, pin.neutral(m))
         points = [d.oMi[m.getJointId(n)].translation for n in own] + [d.oMf[fid].translation]
-        length = float(sum(np.linalg.norm(b - a) for a, b in zip(points, points[1:])))
+        length = float(sum(np.linalg.norm(b - a) for a, b in itertools.pairwise(points)))
         return Limb(
             name=ls.name,
             kind=ls.kind,
