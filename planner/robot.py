@@ -206,7 +206,8 @@ class Limb:
         frame: name of its contact frame in the Pinocchio model (``contact_<name>``).
         frame_id: Pinocchio frame index of the contact frame.
         parent_link: URDF link carrying the contact frame.
-        placement: contact frame in the parent link's frame (``linkMcontact``).
+        placement: contact frame in the parent joint's frame (``jointMcontact``).
+        link_placement: contact frame in the parent link's frame (``linkMcontact``).
         joints: names of the joints from the root (excluding the free flyer) to the limb,
             i.e. the joints whose torques the limb's contact loads (the BRLV chain).
         tau_indices: indices of ``joints`` in the actuated torque vector, shape (n,).
@@ -222,6 +223,7 @@ class Limb:
     frame_id: int
     parent_link: str
     placement: pin.SE3
+    link_placement: pin.SE3
     joints: tuple[str, ...]
     tau_indices: np.ndarray
     own_joints: tuple[str, ...]
@@ -312,6 +314,7 @@ class Robot:
             frame_id=fid,
             parent_link=ls.parent_link,
             placement=m.frames[fid].placement.copy(),
+            link_placement=pin.SE3(np.array(ls.rotation, dtype=float), np.array(ls.translation)),
             joints=tuple(chain),
             tau_indices=idx,
             own_joints=own,

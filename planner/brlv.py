@@ -1,0 +1,158 @@
+"""The Body Retention Load Vector (paper, Eq. 4-5).
+
+For a contact limb ``i`` the BRLV stacks three *normalised* quantities::
+
+    BRLV_i = [tau_i / tau_max_i,  f_i / f_max_i,  n_i / n_max_i]
+
+* ``tau_i``: torques [N m] of the joints that carry the limb's load, i.e. the joints on the
+  path from the root to the limb's contact frame (Pinocchio's ``supports``, free flyer
+  excluded; for a hand this includes the torso joints), divided element-wise by the joint
+  torque limits ``tau_max`` [N m];
+* ``f_i``, ``n_i``: the contact force [N] and moment [N m] (contact frame) divided by
+  ``F_max = M+ F_cst + F0`` of the contact's :class:`~planner.contact.TFMLimits`.
+
+"Normalised" therefore means: 1.0 is the limit, a state is feasible (Eq. 5) when every
+element lies in [-1, 1]. Limbs without contact get a BRLV with their chain torques and zero
+force and moment, so that a swinging arm's torque limits are watched too. ``tau_all`` holds
+the normalised torques of *every* actuated joint (including joints on no limb's chain, e.g.
+the head), and :attr:`BRLV.max_abs` covers all of them.
+
+The *BRLV norm* is ``sqrt(|tau_all|^2 + sum_i |f_i/f_max_i|^2 + |n_i/n_max_i|^2)``: every
+joint counted once; it is the square root of the wrench QP's objective (with unit torque
+weight).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from types import MappingProxyType
+
+import numpy as np
+
+from planner.contact import ContactState
+from planner.robot import Robot
+
+COMPONENTS = ("fx", "fy", "fz", "nx", "ny", "nz")
+
+
+def _ro(a) -> np.ndarray:
+    arr = np.array(a, dtype=float)
+    arr.setflags(write=False)
+    return arr
+
+
+@dataclass(frozen=True)
+class LimbLoad:
+    """BRLV_i of one limb (Eq. 4): normalised chain torques, force and moment.
+
+    Attributes:
+        limb: limb name.
+        joints: names of the chain joints, matching ``tau``.
+        tau: normalised chain torques [-], shape (n,).
+        f: normalised contact force [-], shape (3,), contact frame (zeros if no contact).
+        n: normalised contact moment [-], shape (3,), contact frame (zeros if no contact).
+        in_contact: whether the limb is in contact.
+    """
+
+    limb: str
+    joints: tuple[str, ...]
+    tau: np.ndarray
+    f: np.ndarray
+    n: np.ndarray
+    in_contact: bool
+
+    @property
+    def vector(self) -> np.ndarray:
+        """``[tau; f; n]`` stacked, shape (n + 6,)."""
+        return np.concatenate([self.tau, self.f, self.n])
+
+    @property
+    def max_abs(self) -> float:
+        """Largest absolute element [-]."""
+        return float(np.max(np.abs(self.vector)))
+
+    def to_dict(self) -> dict:
+        return {"tau": self.tau.tolist(), "f": self.f.tolist(), "n": self.n.tolist()}
+
+
+@dataclass(frozen=True)
+class BRLV:
+    """The Body Retention Load Vector of a robot state.
+
+    Attributes:
+        limbs: load of each limb by name (read-only mapping).
+        tau_all: normalised torques of every actuated joint [-], shape (nu,).
+        joint_names: names matching ``tau_all``.
+    """
+
+    limbs: Mapping[str, LimbLoad]
+    tau_all: np.ndarray
+    joint_names: tuple[str, ...]
+
+    @property
+    def max_abs(self) -> float:
+        """``max |BRLV|`` over every joint torque and every contact force and moment [-]."""
+        values = [np.max(np.abs(self.tau_all))] if self.tau_all.size else [0.0]
+        values += [max(np.max(np.abs(lb.f)), np.max(np.abs(lb.n))) for lb in self.limbs.values()]
+        return float(max(values))
+
+    @property
+    def norm(self) -> float:
+        """The BRLV norm (module docstring) [-]."""
+        s = float(self.tau_all @ self.tau_all)
+        s += sum(float(lb.f @ lb.f + lb.n @ lb.n) for lb in self.limbs.values())
+        return float(np.sqrt(s))
+
+    def feasible(self, tol: float = 1e-9) -> bool:
+        """Eq. 5: every element within [-1 - tol, 1 + tol]."""
+        return self.max_abs <= 1.0 + tol
+
+    def above_one(self) -> list[tuple[str, str, float]]:
+        """Elements with ``|value| > 1`` as ``(limb or 'joint', component, value)`` (Fig. 3)."""
+        out = [
+            ("joint", n, float(v))
+            for n, v in zip(self.joint_names, self.tau_all, strict=True)
+            if abs(v) > 1.0
+        ]
+        for lb in self.limbs.values():
+            for name, v in zip(COMPONENTS, np.concatenate([lb.f, lb.n]), strict=True):
+                if abs(v) > 1.0:
+                    out.append((lb.limb, name, float(v)))
+        return out
+
+    def to_dict(self) -> dict:
+        return {name: lb.to_dict() for name, lb in self.limbs.items()}
+
+
+def compute_brlv(
+    robot: Robot,
+    tau: np.ndarray,
+    contacts: Sequence[ContactState],
+    wrenches: np.ndarray,
+) -> BRLV:
+    """BRLV from joint torques and contact wrenches.
+
+    Args:
+        robot: the robot (torque limits, limb chains).
+        tau: actuated joint torques [N m], shape (nu,).
+        contacts: the contacts, one per wrench.
+        wrenches: contact wrenches [N, N m], shape (len(contacts), 6), each in its contact
+            frame (force and moment of the environment on the robot).
+    """
+    tau = np.asarray(tau, dtype=float)
+    wrenches = np.asarray(wrenches, dtype=float).reshape(len(contacts), 6)
+    tau_n = tau / robot.tau_max
+    by_limb = {c.limb: (c, w) for c, w in zip(contacts, wrenches, strict=True)}
+    loads = {}
+    for name, limb in robot.limbs.items():
+        if name in by_limb:
+            c, w = by_limb[name]
+            wn = w / c.limits.f_max()
+            f, n, contact = wn[:3], wn[3:], True
+        else:
+            f, n, contact = np.zeros(3), np.zeros(3), False
+        loads[name] = LimbLoad(
+            name, limb.joints, _ro(tau_n[limb.tau_indices]), _ro(f), _ro(n), contact
+        )
+    return BRLV(MappingProxyType(loads), _ro(tau_n), robot.joint_names)

@@ -1,0 +1,600 @@
+"""A PyBullet world built from a robot profile and scene bodies: independent checks, pictures.
+
+The planner itself works with Pinocchio and the analytic bodies of :mod:`planner.geometry`; this
+module rebuilds the same robot and scene in PyBullet, a separate engine, so that tests can check
+the planner's collision handling against another implementation and so that plans can be drawn
+headlessly (``ER_TINY_RENDERER``, no display needed).
+
+Frames and conventions:
+
+* World frame: z up, the frame of :mod:`planner.geometry` bodies and of Pinocchio's ``oMf``.
+* A configuration ``q`` is a Pinocchio configuration of the robot's free-flyer model,
+  ``[x, y, z, qx, qy, qz, qw, joint angles in Pinocchio order]``, whose base pose is the pose
+  of the URDF *root link frame* in the world [m, unit quaternion]. PyBullet places a base by
+  its *inertial* frame; :meth:`PyBulletWorld.set_configuration` converts between the two with
+  the root link's local inertial frame, so that link frames agree with Pinocchio's.
+* Joints are matched by name between the URDF (PyBullet) and the Pinocchio model.
+
+Collision shapes: PyBullet uses the URDF's collision meshes as convex hulls (one per mesh), so
+distances to a concave link are those of its hull; boxes and cylinders are exact primitives.
+Signed distances are positive apart and negative in penetration [m].
+
+Each world owns its own physics client (``p.DIRECT`` by default), never PyBullet's shared
+default client, so several worlds can coexist; close them with :meth:`PyBulletWorld.close` or a
+``with`` block.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+import tempfile
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pinocchio as pin
+import pybullet as p
+
+from planner.exceptions import FrameNotFound, InvalidInput, PlannerError
+from planner.geometry import Body, Box, Cylinder
+from planner.robot import Robot
+
+ROBOT_RGBA = (0.82, 0.82, 0.85, 1.0)
+"""Colour of the robot's links (light grey), RGBA in [0, 1]."""
+
+BODY_RGBA = (0.85, 0.45, 0.15, 1.0)
+"""Colour of the scene bodies (orange), RGBA in [0, 1]."""
+
+_PACKAGE_URI = re.compile(r"package://([^\"'<>\s]+)")
+
+
+@dataclass(frozen=True)
+class Camera:
+    """An orbit camera looking at ``target``.
+
+    Attributes:
+        target: point looked at, world frame [m], shape (3,).
+        distance: distance from the camera to ``target`` [m].
+        yaw: azimuth of the camera about the world z axis [deg], PyBullet's convention
+            (``computeViewMatrixFromYawPitchRoll``); the default 45 is a front-left 3/4 view of
+            a robot facing +x.
+        pitch: elevation [deg], negative looks down.
+        fov: vertical field of view [deg].
+        near: near clipping plane [m].
+        far: far clipping plane [m].
+    """
+
+    target: tuple[float, float, float] = (0.0, 0.0, 0.9)
+    distance: float = 3.5
+    yaw: float = 45.0
+    pitch: float = -20.0
+    fov: float = 50.0
+    near: float = 0.05
+    far: float = 50.0
+
+
+@dataclass(frozen=True)
+class Proximity:
+    """The closest pair between a robot link and another shape.
+
+    Attributes:
+        distance: signed distance [m]; negative is penetration; ``inf`` if nothing lies within
+            the query's ``max_distance``.
+        link: name of the robot link (URDF link name), or ``None`` if ``distance`` is ``inf``.
+        other: name of the other shape: a scene body's name (``bodies[i]`` if unnamed) or, for
+            self-collision, the other link's name; ``None`` if ``distance`` is ``inf``.
+        body_index: index of the scene body in the world's ``bodies``, ``None`` for self pairs.
+        point_on_link: closest point on the link, world frame [m], shape (3,).
+        point_on_other: closest point on the other shape, world frame [m], shape (3,).
+    """
+
+    distance: float
+    link: str | None = None
+    other: str | None = None
+    body_index: int | None = None
+    point_on_link: np.ndarray | None = None
+    point_on_other: np.ndarray | None = None
+
+    def __repr__(self) -> str:
+        if self.link is None:
+            return "Proximity(inf)"
+        return f"Proximity({self.distance:+.4f} m, {self.link!r} <-> {self.other!r})"
+
+
+class PyBulletWorld:
+    """A PyBullet copy of a robot and its scene bodies, with its own physics client.
+
+    Args:
+        robot: robot profile (:func:`planner.robot.load_robot`).
+        bodies: static scene bodies (boxes and cylinders), world frame.
+        gui: open PyBullet's GUI instead of ``p.DIRECT`` (needs a display).
+        timestep: physics timestep [s] (only used if the world is stepped).
+
+    Attributes:
+        robot: the robot profile.
+        bodies: the scene bodies, as given.
+        client: PyBullet physics client id.
+        robot_id: PyBullet body id of the robot.
+        body_ids: PyBullet body ids of the scene bodies, in the order of ``bodies``.
+        link_names: URDF link names, indexed by PyBullet link index + 1 (root link first).
+    """
+
+    def __init__(
+        self,
+        robot: Robot,
+        bodies: Iterable[Body] = (),
+        *,
+        gui: bool = False,
+        timestep: float = 1e-3,
+    ):
+        self.robot = robot
+        self.bodies: tuple[Body, ...] = tuple(bodies)
+        self.client = -1
+        self.client = p.connect(p.GUI if gui else p.DIRECT)
+        if self.client < 0:
+            raise PlannerError("could not connect to a PyBullet physics server")
+        try:
+            p.setGravity(0, 0, -9.81, physicsClientId=self.client)
+            p.setTimeStep(timestep, physicsClientId=self.client)
+            self.robot_id = self._load_robot()
+            self._map_joints()
+            self._set_self_collision_filter()
+            self.body_ids = tuple(self._add_body(b) for b in self.bodies)
+            self.set_configuration(robot.q_reference)
+        except BaseException:
+            self.close()
+            raise
+
+    # -- construction -----------------------------------------------------------------------
+    def _load_robot(self) -> int:
+        """Load a copy of the URDF whose ``package://`` URIs are absolute paths."""
+        text = Path(self.robot.urdf_path).read_text()
+
+        def resolve(match: re.Match) -> str:
+            rel = match.group(1)
+            for d in self.robot.package_dirs:
+                candidate = Path(d) / rel
+                if candidate.exists():
+                    return str(candidate)
+            raise FileNotFoundError(
+                f"{match.group(0)} (from {self.robot.urdf_path}) is not under any of "
+                f"{self.robot.package_dirs}"
+            )
+
+        text = _PACKAGE_URI.sub(resolve, text)
+        flags = p.URDF_USE_INERTIA_FROM_FILE | p.URDF_USE_SELF_COLLISION
+        # PyBullet reads the meshes while loading, so the copy is removed right after.
+        with tempfile.TemporaryDirectory(prefix="brlv_urdf_") as tmp:
+            path = Path(tmp) / Path(self.robot.urdf_path).name
+            path.write_text(text)
+            body = p.loadURDF(
+                str(path), useFixedBase=False, flags=flags, physicsClientId=self.client
+            )
+        if body < 0:
+            raise PlannerError(f"PyBullet could not load {self.robot.urdf_path}")
+        c = self.client
+        n = p.getNumJoints(body, physicsClientId=c)
+        root = p.getBodyInfo(body, physicsClientId=c)[0].decode()
+        links = [p.getJointInfo(body, i, physicsClientId=c)[12].decode() for i in range(n)]
+        self.link_names: tuple[str, ...] = (root, *links)
+        self._link_index = {name: i - 1 for i, name in enumerate(self.link_names)}
+        self._link_parent = {
+            i: p.getJointInfo(body, i, physicsClientId=c)[16] for i in range(n)
+        }  # PyBullet link index -> parent link index (-1 is the root)
+        self._fixed = {
+            i for i in range(n) if p.getJointInfo(body, i, physicsClientId=c)[2] == p.JOINT_FIXED
+        }  # links attached to their parent by a fixed joint
+        self._collision_links = tuple(
+            i for i in range(-1, n) if p.getCollisionShapeData(body, i, physicsClientId=c)
+        )
+        # root link frame -> inertial frame (PyBullet's base pose is the inertial frame)
+        info = p.getDynamicsInfo(body, -1, physicsClientId=c)
+        self._link_T_inertial = (tuple(info[3]), tuple(info[4]))
+        for i in range(-1, n):
+            p.changeVisualShape(body, i, rgbaColor=ROBOT_RGBA, physicsClientId=c)
+        return body
+
+    def _map_joints(self) -> None:
+        """Match the Pinocchio joints to PyBullet joints by name."""
+        model, c = self.robot.model, self.client
+        by_name = {}
+        for i in range(p.getNumJoints(self.robot_id, physicsClientId=c)):
+            info = p.getJointInfo(self.robot_id, i, physicsClientId=c)
+            if info[2] != p.JOINT_FIXED:
+                by_name[info[1].decode()] = i
+        pb_indices, q_indices = [], []
+        for j in range(2, model.njoints):  # 0 is the universe, 1 the free flyer
+            name = model.names[j]
+            if model.joints[j].nq != 1:
+                raise InvalidInput("robot", name, "only 1-DoF joints (nq = 1) are supported")
+            if name not in by_name:
+                raise FrameNotFound(name, by_name)
+            pb_indices.append(by_name.pop(name))
+            q_indices.append(model.joints[j].idx_q)
+        if by_name:
+            raise InvalidInput("robot", sorted(by_name), "PyBullet joints unknown to Pinocchio")
+        self._pb_joints = pb_indices
+        self._q_indices = np.array(q_indices, dtype=int)
+        # No velocity motors: the world is used kinematically.
+        p.setJointMotorControlArray(
+            self.robot_id,
+            pb_indices,
+            p.VELOCITY_CONTROL,
+            forces=[0.0] * len(pb_indices),
+            physicsClientId=c,
+        )
+
+    def _rigid_group(self, link: int) -> int:
+        """Index of the first link up the tree reached through a movable joint (or the root)."""
+        while link >= 0 and link in self._fixed:
+            link = self._link_parent[link]
+        return link
+
+    def _set_self_collision_filter(self) -> None:
+        """Pick the link pairs checked for self-collision; disable the others in the simulation.
+
+        Ignored pairs: links on the same rigid body or on adjacent rigid bodies (joined by one
+        movable joint), and pairs already penetrating at the robot's reference configuration
+        (the ``Default`` rule of MoveIt's SRDF), which are modelling overlaps.
+        """
+        group = {i: self._rigid_group(i) for i in self._collision_links}
+        parent_group = {
+            g: (self._rigid_group(self._link_parent[g]) if g >= 0 else None)
+            for g in set(group.values())
+        }
+        candidates = []
+        for a_i, a in enumerate(self._collision_links):
+            for b in self._collision_links[a_i + 1 :]:
+                ga, gb = group[a], group[b]
+                if ga == gb or parent_group[ga] == gb or parent_group[gb] == ga:
+                    continue
+                candidates.append((a, b))
+        self._self_pairs: tuple[tuple[int, int], ...] = tuple(candidates)
+        self._set_q(self.robot.check_configuration(self.robot.q_reference))
+        kept = [pair for pair in candidates if self._pair_distance(*pair, 0.0) is None]
+        kept_set = set(kept)
+        self._self_pairs = tuple(kept)
+        for a_i, a in enumerate(self._collision_links):
+            for b in self._collision_links[a_i + 1 :]:
+                if (a, b) not in kept_set:
+                    p.setCollisionFilterPair(
+                        self.robot_id, self.robot_id, a, b, 0, physicsClientId=self.client
+                    )
+
+    def _add_body(self, body: Body) -> int:
+        """Create a static multibody for a scene body."""
+        c = self.client
+        if isinstance(body, Box):
+            half = body.half_extents.tolist()
+            col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=c)
+            vis = p.createVisualShape(
+                p.GEOM_BOX, halfExtents=half, rgbaColor=BODY_RGBA, physicsClientId=c
+            )
+        elif isinstance(body, Cylinder):
+            col = p.createCollisionShape(
+                p.GEOM_CYLINDER, radius=body.radius, height=body.length, physicsClientId=c
+            )
+            vis = p.createVisualShape(
+                p.GEOM_CYLINDER,
+                radius=body.radius,
+                length=body.length,
+                rgbaColor=BODY_RGBA,
+                physicsClientId=c,
+            )
+        else:
+            raise InvalidInput("bodies", body, "must be a planner.geometry Box or Cylinder")
+        quat = pin.Quaternion(np.asarray(body.rotation)).normalized().coeffs()  # x, y, z, w
+        return p.createMultiBody(
+            baseMass=0.0,
+            baseCollisionShapeIndex=col,
+            baseVisualShapeIndex=vis,
+            basePosition=body.position.tolist(),
+            baseOrientation=quat.tolist(),
+            physicsClientId=c,
+        )
+
+    # -- configuration ----------------------------------------------------------------------
+    def _check_open(self) -> None:
+        if self.client < 0:
+            raise PlannerError("this PyBulletWorld is closed")
+
+    def _set_q(self, q: np.ndarray) -> None:
+        quat = q[3:7]
+        norm = float(np.linalg.norm(quat))
+        if abs(norm - 1.0) > 1e-3:
+            raise InvalidInput("q", q[3:7].tolist(), "base quaternion q[3:7] must have unit norm")
+        world_T_inertial = p.multiplyTransforms(
+            q[:3].tolist(), (quat / norm).tolist(), *self._link_T_inertial
+        )
+        c = self.client
+        p.resetBasePositionAndOrientation(self.robot_id, *world_T_inertial, physicsClientId=c)
+        p.resetBaseVelocity(self.robot_id, [0, 0, 0], [0, 0, 0], physicsClientId=c)
+        p.resetJointStatesMultiDof(
+            self.robot_id,
+            self._pb_joints,
+            targetValues=[[v] for v in q[self._q_indices]],
+            targetVelocities=[[0.0]] * len(self._pb_joints),
+            physicsClientId=c,
+        )
+
+    def set_configuration(self, q: np.ndarray) -> None:
+        """Place the robot at Pinocchio configuration ``q`` (zero velocities).
+
+        Args:
+            q: configuration, shape (nq,): root link position in the world [m], its orientation
+                as a unit quaternion (x, y, z, w), then the joint angles [rad] in Pinocchio order.
+
+        Raises:
+            InvalidInput: ``q`` has the wrong shape, is not finite, or its quaternion is not
+                (close to) unit norm.
+        """
+        self._check_open()
+        self._set_q(self.robot.check_configuration(q))
+
+    def link_pose(self, link_name: str) -> tuple[np.ndarray, np.ndarray]:
+        """World pose of a URDF link's frame at the current configuration.
+
+        Args:
+            link_name: URDF link name (the Pinocchio frame of the same name).
+
+        Returns:
+            ``(position, rotation)``: origin [m], shape (3,), and rotation matrix mapping link
+            vectors to world vectors, shape (3, 3), both in the world frame.
+
+        Raises:
+            FrameNotFound: no link has that name (the message lists them).
+        """
+        self._check_open()
+        if link_name not in self._link_index:
+            raise FrameNotFound(link_name, self.link_names)
+        index, c = self._link_index[link_name], self.client
+        if index < 0:
+            pos, orn = p.getBasePositionAndOrientation(self.robot_id, physicsClientId=c)
+            inertial_T_link = p.invertTransform(*self._link_T_inertial)
+            pos, orn = p.multiplyTransforms(pos, orn, *inertial_T_link)
+        else:
+            state = p.getLinkState(
+                self.robot_id, index, computeForwardKinematics=True, physicsClientId=c
+            )
+            pos, orn = state[4], state[5]
+        rot = np.array(p.getMatrixFromQuaternion(orn)).reshape(3, 3)
+        return np.array(pos), rot
+
+    # -- collision queries ------------------------------------------------------------------
+    def _excluded(self, names: Iterable[str]) -> set[int]:
+        """PyBullet indices of ``names`` and of every link rigidly attached to them."""
+        if isinstance(names, str):
+            names = (names,)
+        groups = set()
+        for name in names:
+            if name not in self._link_index:
+                raise FrameNotFound(name, self.link_names)
+            groups.add(self._rigid_group(self._link_index[name]))
+        return {i for i in self._collision_links if self._rigid_group(i) in groups}
+
+    def _pose(self, q: np.ndarray | None) -> None:
+        # resetJointState updates the colliders' world transforms: getClosestPoints needs no
+        # performCollisionDetection afterwards.
+        self._check_open()
+        if q is not None:
+            self.set_configuration(q)
+
+    def closest_distance(
+        self,
+        q: np.ndarray | None,
+        max_distance: float = 0.5,
+        exclude_links: Iterable[str] = (),
+    ) -> Proximity:
+        """Smallest signed distance between the robot's links and the scene bodies.
+
+        Args:
+            q: configuration to check (see :meth:`set_configuration`), or ``None`` for the
+                current one.
+            max_distance: pairs farther apart than this [m] are not reported.
+            exclude_links: URDF link names to ignore, with every link rigidly attached to
+                them (so ``right_sole_link`` also drops the foot's mesh link); e.g. the limbs
+                in contact.
+
+        Returns:
+            The closest link-body pair; its ``distance`` is ``inf`` if no pair is within
+            ``max_distance``.
+        """
+        self._pose(q)
+        skip = self._excluded(exclude_links)
+        best = Proximity(math.inf)
+        for k, body_id in enumerate(self.body_ids):
+            points = p.getClosestPoints(
+                self.robot_id, body_id, max_distance, physicsClientId=self.client
+            )
+            for pt in points:
+                if pt[3] in skip or pt[8] >= best.distance:
+                    continue
+                best = Proximity(
+                    distance=float(pt[8]),
+                    link=self.link_names[pt[3] + 1],
+                    other=self.bodies[k].name or f"bodies[{k}]",
+                    body_index=k,
+                    point_on_link=np.array(pt[5]),
+                    point_on_other=np.array(pt[6]),
+                )
+        return best
+
+    def _pair_distance(self, a: int, b: int, max_distance: float) -> tuple | None:
+        points = p.getClosestPoints(
+            self.robot_id,
+            self.robot_id,
+            max_distance,
+            linkIndexA=a,
+            linkIndexB=b,
+            physicsClientId=self.client,
+        )
+        return min(points, key=lambda pt: pt[8]) if points else None
+
+    def self_collision_distance(
+        self,
+        q: np.ndarray | None,
+        max_distance: float = 0.05,
+        exclude_links: Iterable[str] = (),
+    ) -> Proximity:
+        """Smallest signed distance between two robot links that may collide.
+
+        Checked pairs exclude links on the same or adjacent rigid bodies and pairs that already
+        overlap at the robot's reference configuration (see :attr:`self_collision_pairs`).
+
+        Args:
+            q: configuration to check, or ``None`` for the current one.
+            max_distance: pairs farther apart than this [m] are not reported.
+            exclude_links: URDF link names to ignore, with every link rigidly attached to them.
+
+        Returns:
+            The closest link pair (``other`` is the second link); ``distance`` is ``inf`` if no
+            pair is within ``max_distance``.
+        """
+        self._pose(q)
+        skip = self._excluded(exclude_links)
+        best = Proximity(math.inf)
+        for a, b in self._self_pairs:
+            if a in skip or b in skip:
+                continue
+            pt = self._pair_distance(a, b, max_distance)
+            if pt is not None and pt[8] < best.distance:
+                best = Proximity(
+                    distance=float(pt[8]),
+                    link=self.link_names[a + 1],
+                    other=self.link_names[b + 1],
+                    point_on_link=np.array(pt[5]),
+                    point_on_other=np.array(pt[6]),
+                )
+        return best
+
+    @property
+    def self_collision_pairs(self) -> tuple[tuple[str, str], ...]:
+        """Link pairs checked by :meth:`self_collision_distance` (URDF link names)."""
+        return tuple((self.link_names[a + 1], self.link_names[b + 1]) for a, b in self._self_pairs)
+
+    # -- rendering --------------------------------------------------------------------------
+    def default_camera(self) -> Camera:
+        """A 3/4 view framing the robot (at its current configuration) and the scene bodies."""
+        self._check_open()
+        c = self.client
+        boxes = [p.getAABB(self.robot_id, i, physicsClientId=c) for i in self._collision_links]
+        rlo = np.min([b[0] for b in boxes], axis=0)
+        rhi = np.max([b[1] for b in boxes], axis=0)
+        lo, hi = rlo, rhi
+        for body_id in self.body_ids:
+            blo, bhi = p.getAABB(body_id, physicsClientId=c)
+            lo, hi = np.minimum(lo, blo), np.maximum(hi, bhi)
+        # very large bodies (floors) must not push the camera away: clip to 2 m around the robot
+        centre = (rlo + rhi) / 2
+        lo, hi = np.maximum(lo, centre - 2.0), np.minimum(hi, centre + 2.0)
+        target = (lo + hi) / 2
+        radius = float(np.linalg.norm(hi - lo) / 2)
+        fov = Camera.fov
+        distance = max(1.0, radius / math.tan(math.radians(fov / 2)))
+        return Camera(target=tuple(float(x) for x in target), distance=distance)
+
+    def render(
+        self, width: int = 320, height: int = 240, camera: Camera | None = None
+    ) -> np.ndarray:
+        """Picture of the world at the current configuration, without a display.
+
+        Args:
+            width: image width [px].
+            height: image height [px].
+            camera: viewpoint; ``None`` uses :meth:`default_camera`.
+
+        Returns:
+            RGB image, ``uint8``, shape (height, width, 3).
+        """
+        self._check_open()
+        if width <= 0 or height <= 0:
+            raise InvalidInput("width, height", (width, height), "must be positive")
+        cam = camera if camera is not None else self.default_camera()
+        view = p.computeViewMatrixFromYawPitchRoll(
+            cameraTargetPosition=list(cam.target),
+            distance=cam.distance,
+            yaw=cam.yaw,
+            pitch=cam.pitch,
+            roll=0.0,
+            upAxisIndex=2,
+        )
+        proj = p.computeProjectionMatrixFOV(cam.fov, width / height, cam.near, cam.far)
+        _, _, rgba, _, _ = p.getCameraImage(
+            width,
+            height,
+            viewMatrix=view,
+            projectionMatrix=proj,
+            renderer=p.ER_TINY_RENDERER,
+            lightDirection=[1.0, -1.0, 2.0],
+            shadow=0,
+            physicsClientId=self.client,
+        )
+        image = np.asarray(rgba, dtype=np.uint8).reshape(height, width, 4)
+        return np.ascontiguousarray(image[:, :, :3])
+
+    def render_configurations(
+        self,
+        qs: Sequence[np.ndarray],
+        width: int = 320,
+        height: int = 240,
+        camera: Camera | None = None,
+    ) -> list[np.ndarray]:
+        """Render each configuration of ``qs`` (one frame each, for strips and GIFs).
+
+        Args:
+            qs: configurations, each shape (nq,).
+            width: image width [px].
+            height: image height [px].
+            camera: a fixed viewpoint for all frames; ``None`` frames the first configuration
+                with :meth:`default_camera` and keeps that view.
+
+        Returns:
+            One ``uint8`` image of shape (height, width, 3) per configuration.
+        """
+        frames = []
+        for i, q in enumerate(qs):
+            self.set_configuration(q)
+            if camera is None and i == 0:
+                camera = self.default_camera()
+            frames.append(self.render(width, height, camera))
+        return frames
+
+    # -- lifetime ---------------------------------------------------------------------------
+    def close(self) -> None:
+        """Disconnect the physics client (idempotent)."""
+        if self.client >= 0:
+            try:
+                p.disconnect(physicsClientId=self.client)
+            finally:
+                self.client = -1
+
+    def __enter__(self) -> PyBulletWorld:
+        return self
+
+    def __exit__(self, *exc: Any) -> None:
+        self.close()
+
+    def __del__(self) -> None:
+        try:
+            self.close()
+        except Exception:
+            pass
+
+    def __repr__(self) -> str:
+        state = "closed" if self.client < 0 else f"client={self.client}"
+        return f"PyBulletWorld({self.robot.name!r}, {len(self.bodies)} bodies, {state})"
+
+
+def save_png(path: str | Path, image: np.ndarray) -> Path:
+    """Write an RGB ``uint8`` image of shape (H, W, 3) to ``path`` as PNG; returns the path."""
+    import imageio.v3 as iio
+
+    image = np.asarray(image)
+    if image.dtype != np.uint8 or image.ndim != 3 or image.shape[2] not in (3, 4):
+        raise InvalidInput("image", image.shape, "expected a uint8 array of shape (H, W, 3)")
+    path = Path(path)
+    iio.imwrite(path, image, extension=".png")
+    return path

@@ -1,0 +1,365 @@
+"""The wrench QP ``optimize_brlv`` (paper, Section III-A-2, Eq. 1-3).
+
+Given a fixed configuration ``q`` and contacts, find contact wrenches that hold the robot in
+static equilibrium and minimise the quadratic BRLV norm:
+
+    minimise    |x|^2 + w_tau |tau(x) / tau_max|^2          (x = F / F_max, normalised)
+    subject to  floating-base rows of tau_full = g(q) - J^T F are zero      (Eq. 1)
+                -tau_max <= tau = g_a(q) - J_a^T F <= tau_max              (Eq. 2)
+                -(M- F_i + F0_i) <= F_i <= M+ F_i + F0_i   for every contact (Eq. 3)
+                -1 <= x <= 1                                               (Eq. 5, forces)
+
+``J`` stacks the contact frames' Jacobians in their LOCAL frames, so each ``F_i`` is the
+wrench of the environment on the robot in contact frame ``i`` [N, N m]; ``g`` is the
+generalised gravity [N, N m]; the subscript ``a`` selects actuated joints. The Eq. 1 rows are
+the Newton-Euler equations of the floating base, equivalent to the paper's grasp-matrix form.
+
+The variables are the wrenches normalised by ``F_max`` (better conditioned; BRLV force
+elements are the variables themselves). Bounding them by 1 is an addition to the paper: the
+QP then finds a BRLV-feasible distribution whenever one exists, instead of hoping that the
+unconstrained minimiser of the norm has no element above 1.
+
+When that QP is infeasible the stance is *not* returned as a solution: the result says
+``feasible=False`` and carries the minimiser of the relaxed problem (Eq. 1 and 3 only), whose
+BRLV shows which limits are exceeded and by how much (the "failure BRLV" used by the CoM update
+and by backtracking). If even the relaxed problem has no solution, ``InfeasibleStance`` is
+raised. Every solution is checked independently of the solver's status: equality residual
+below ``1e-6 m g`` and inequality violation below ``1e-6`` (normalised units).
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+import qpsolvers
+import scipy.sparse
+
+from planner.brlv import BRLV, compute_brlv
+from planner.contact import ContactState
+from planner.exceptions import InfeasibleStance, InvalidInput, NoSolutionFound, SolverNotFound
+from planner.robot import GRAVITY, Robot
+
+#: Solvers tested with this problem; any other installed qpsolvers backend may be named.
+TESTED_SOLVERS = ("daqp", "quadprog", "osqp")
+EQ_TOL = 1e-6  # times m g [N]
+INEQ_TOL = 1e-6  # normalised units
+
+_SOLVER_OPTIONS = {
+    # OSQP's defaults (1e-3) are far too loose for equilibrium checks; polishing recovers an
+    # active-set-accurate solution.
+    "osqp": {
+        "eps_abs": 1e-10,
+        "eps_rel": 1e-10,
+        "polishing": True,
+        "max_iter": 200000,
+        "verbose": False,
+    },
+    "proxqp": {"eps_abs": 1e-10},
+    "clarabel": {"tol_gap_abs": 1e-10, "tol_gap_rel": 1e-10, "tol_feas": 1e-10},
+}
+
+
+def check_solver(solver: str) -> str:
+    """Return ``solver`` if qpsolvers has it installed, else raise ``SolverNotFound``."""
+    if not isinstance(solver, str) or solver not in qpsolvers.available_solvers:
+        raise SolverNotFound(str(solver), qpsolvers.available_solvers)
+    return solver
+
+
+@dataclass(frozen=True)
+class WrenchQP:
+    """The built wrench QP and what is needed to interpret and check its solution.
+
+    Attributes:
+        problem: the QP over normalised wrenches ``x = F / F_max``, shape (6k,).
+        f_max: normalisers [N, N m], shape (6k,).
+        g_base: floating-base gravity wrench [N, N m], shape (6,): Eq. 1 is
+            ``A_base @ F = g_base``.
+        A_base: floating-base rows of ``J^T`` [-, m], shape (6, 6k).
+        g_act: actuated gravity torques [N m], shape (nu,).
+        JT_act: actuated rows of ``J^T``, shape (nu, 6k): ``tau = g_act - JT_act @ F``.
+        contacts: the contacts in variable order.
+        torque_limits: whether Eq. 2 and the BRLV bound are in the problem.
+        jacobians: contact Jacobians (LOCAL), shape (k, 6, nv).
+    """
+
+    problem: qpsolvers.Problem
+    f_max: np.ndarray
+    g_base: np.ndarray
+    A_base: np.ndarray
+    g_act: np.ndarray
+    JT_act: np.ndarray
+    contacts: tuple[ContactState, ...]
+    torque_limits: bool
+    jacobians: np.ndarray
+
+
+@dataclass(frozen=True)
+class WrenchSolution:
+    """Contact wrenches of a static robot state and their BRLV.
+
+    Attributes:
+        wrenches: contact wrenches [N, N m], shape (k, 6), each in its contact frame.
+        tau: actuated joint torques ``g(q) - J^T F`` [N m], shape (nu,).
+        brlv: the state's BRLV.
+        feasible: the fully constrained QP was solved and ``max |BRLV| <= 1``.
+        relaxed: the torque limits and BRLV bounds were dropped to obtain ``wrenches``.
+        solver: the QP solver used.
+        eq_residual: floating-base equilibrium residual [N, N m] (max abs).
+        violation: largest violation of the problem's inequalities [normalised].
+        solve_time: wall time of the QP solve(s) [s].
+        qp: the problem that produced ``wrenches``.
+    """
+
+    wrenches: np.ndarray
+    tau: np.ndarray
+    brlv: BRLV
+    feasible: bool
+    relaxed: bool
+    solver: str
+    eq_residual: float
+    violation: float
+    solve_time: float
+    qp: WrenchQP
+
+    @property
+    def brlv_max(self) -> float:
+        return self.brlv.max_abs
+
+    def __repr__(self) -> str:
+        return (
+            f"WrenchSolution(feasible={self.feasible}, relaxed={self.relaxed}, "
+            f"brlv_max={self.brlv_max:.4f}, solver={self.solver!r})"
+        )
+
+
+def contact_jacobians(robot: Robot, q: np.ndarray, contacts: Sequence[ContactState], data=None):
+    """LOCAL Jacobians of the contacts' frames, shape (k, 6, nv); runs forward kinematics."""
+    model = robot.model
+    data = data if data is not None else model.createData()
+    pin.computeJointJacobians(model, data, q)
+    pin.updateFramePlacements(model, data)
+    return np.array(
+        [
+            pin.getFrameJacobian(model, data, robot.limb(c.limb).frame_id, pin.LOCAL)
+            for c in contacts
+        ]
+    ).reshape(len(contacts), 6, model.nv)
+
+
+def build_wrench_qp(
+    robot: Robot,
+    q: np.ndarray,
+    contacts: Sequence[ContactState],
+    *,
+    torque_weight: float = 1.0,
+    torque_limits: bool = True,
+    data=None,
+    jacobians: np.ndarray | None = None,
+) -> WrenchQP:
+    """Build the wrench QP at configuration ``q`` (module docstring) without solving it.
+
+    Args:
+        robot: robot profile.
+        q: Pinocchio configuration, shape (nq,).
+        contacts: contacts holding the robot (at least one, distinct limbs).
+        torque_weight: weight of the normalised torques in the objective [-].
+        torque_limits: include Eq. 2 and the BRLV bound ``|x| <= 1``.
+        data: optional Pinocchio data to reuse.
+        jacobians: optional precomputed LOCAL contact Jacobians (k, 6, nv).
+    """
+    q = robot.check_configuration(q)
+    if not contacts:
+        raise InvalidInput("contacts", contacts, "at least one contact is needed")
+    limbs = [c.limb for c in contacts]
+    if len(set(limbs)) != len(limbs):
+        raise InvalidInput("contacts", limbs, "each limb may have one contact only")
+    for c in contacts:
+        robot.limb(c.limb)  # raises LimbNotFound
+    model = robot.model
+    data = data if data is not None else model.createData()
+    k = len(contacts)
+    J = contact_jacobians(robot, q, contacts, data) if jacobians is None else jacobians
+    g = pin.computeGeneralizedGravity(model, data, q)
+    JT = J.transpose(2, 0, 1).reshape(model.nv, 6 * k)  # (nv, 6k): column block i = J_i^T
+    f_max = np.concatenate([c.limits.f_max() for c in contacts])
+    D = JT * f_max  # maps x to J^T F
+    A_base, g_base = JT[:6], g[:6]
+    JT_act, g_act = JT[6:], g[6:]
+    w = 1.0 / robot.tau_max
+    Dt = D[6:] * w[:, None]  # normalised torque map: tau/tau_max = g_act*w - Dt x
+    P = 2.0 * (np.eye(6 * k) + torque_weight * Dt.T @ Dt)
+    qv = -2.0 * torque_weight * Dt.T @ (g_act * w)
+    # Eq. 3 in normalised variables: C (f_max x) <= d, scaled by the row norm
+    G_blocks, h_blocks = [], []
+    for i, c in enumerate(contacts):
+        C, d = c.limits.inequalities()
+        Ci = np.zeros((C.shape[0], 6 * k))
+        Ci[:, 6 * i : 6 * i + 6] = C * c.limits.f_max()
+        s = np.linalg.norm(Ci, axis=1)
+        G_blocks.append(Ci / s[:, None])
+        h_blocks.append(d / s)
+    lb = ub = None
+    if torque_limits:
+        # joints that no contact loads have constant torque; checked after the solve
+        loaded = np.any(np.abs(Dt) > 1e-12, axis=1)
+        G_blocks += [-Dt[loaded], Dt[loaded]]
+        h_blocks += [1.0 - (g_act * w)[loaded], 1.0 + (g_act * w)[loaded]]
+        lb, ub = -np.ones(6 * k), np.ones(6 * k)
+    scale_eq = 1.0 / (robot.mass * GRAVITY)
+    problem = qpsolvers.Problem(
+        P=P,
+        q=qv,
+        G=np.vstack(G_blocks),
+        h=np.concatenate(h_blocks),
+        A=D[:6] * scale_eq,
+        b=g_base * scale_eq,
+        lb=lb,
+        ub=ub,
+    )
+    return WrenchQP(
+        problem, f_max, g_base, A_base, g_act, JT_act, tuple(contacts), torque_limits, J
+    )
+
+
+_SPARSE_SOLVERS = ("osqp", "scs", "clarabel", "piqp", "highs", "qpalm")
+
+
+def _sparse(problem: qpsolvers.Problem) -> qpsolvers.Problem:
+    csc = scipy.sparse.csc_matrix
+    return qpsolvers.Problem(
+        csc(problem.P),
+        problem.q,
+        csc(problem.G),
+        problem.h,
+        csc(problem.A),
+        problem.b,
+        problem.lb,
+        problem.ub,
+    )
+
+
+def _solve(qp: WrenchQP, solver: str) -> tuple[np.ndarray | None, float]:
+    opts = _SOLVER_OPTIONS.get(solver, {})
+    t0 = time.perf_counter()
+    try:
+        problem = _sparse(qp.problem) if solver in _SPARSE_SOLVERS else qp.problem
+        sol = qpsolvers.solve_problem(problem, solver=solver, **opts)
+        x = sol.x if sol.found else None
+    except Exception:  # a backend error is a failed solve; the caller decides what it means
+        x = None
+    return x, time.perf_counter() - t0
+
+
+def _violation(problem: qpsolvers.Problem, x: np.ndarray) -> float:
+    v = float(np.max(problem.G @ x - problem.h))
+    if problem.lb is not None:
+        v = max(v, float(np.max(problem.lb - x)), float(np.max(x - problem.ub)))
+    return v
+
+
+def _check(qp: WrenchQP, x: np.ndarray | None, robot: Robot) -> tuple[bool, float, float]:
+    """Independent residual checks of a candidate solution: (ok, eq residual [N], violation)."""
+    if x is None or not np.all(np.isfinite(x)):
+        return False, np.inf, np.inf
+    F = x * qp.f_max
+    eq = float(np.max(np.abs(qp.A_base @ F - qp.g_base)))
+    viol = _violation(qp.problem, x)
+    ok = eq <= EQ_TOL * robot.mass * GRAVITY and viol <= INEQ_TOL
+    return ok, eq, viol
+
+
+def optimize_brlv(
+    robot: Robot,
+    q: np.ndarray,
+    contacts: Sequence[ContactState],
+    solver: str = "daqp",
+    *,
+    torque_weight: float = 1.0,
+    relax: bool = True,
+    data=None,
+    jacobians: np.ndarray | None = None,
+) -> WrenchSolution:
+    """Contact wrenches minimising the BRLV norm at fixed ``q`` (paper's ``optimize_brlv``).
+
+    Args:
+        robot: robot profile.
+        q: Pinocchio configuration, shape (nq,).
+        contacts: contacts holding the robot.
+        solver: qpsolvers backend, named explicitly (``"daqp"``, ``"quadprog"``, ``"osqp"``).
+        torque_weight: weight of the normalised torques in the objective.
+        relax: when the fully constrained QP is infeasible, return the relaxed minimiser with
+            ``feasible=False`` instead of raising.
+        data: optional Pinocchio data to reuse.
+        jacobians: optional precomputed LOCAL contact Jacobians (k, 6, nv).
+
+    Raises:
+        SolverNotFound: ``solver`` is not installed.
+        InfeasibleStance: no wrenches satisfy equilibrium and the contact limits (or the full
+            problem is infeasible and ``relax`` is False).
+    """
+    check_solver(solver)
+    qp = build_wrench_qp(
+        robot,
+        q,
+        contacts,
+        torque_weight=torque_weight,
+        torque_limits=True,
+        data=data,
+        jacobians=jacobians,
+    )
+    x, t = _solve(qp, solver)
+    ok, eq, viol = _check(qp, x, robot)
+    relaxed = False
+    if not ok:
+        if not relax:
+            raise InfeasibleStance(
+                f"no wrenches within the torque and BRLV limits (solver {solver}, eq residual "
+                f"{eq:.3g} N, violation {viol:.3g})",
+                qp.problem,
+                x,
+            )
+        qp = build_wrench_qp(
+            robot,
+            q,
+            contacts,
+            torque_weight=torque_weight,
+            torque_limits=False,
+            data=data,
+            jacobians=qp.jacobians,
+        )
+        x, t2 = _solve(qp, solver)
+        t += t2
+        ok2, eq, viol = _check(qp, x, robot)
+        if not ok2:
+            raise InfeasibleStance(
+                f"no contact wrenches hold the robot in static equilibrium within the contact "
+                f"limits (solver {solver}, eq residual {eq:.3g} N, violation {viol:.3g})",
+                qp.problem,
+                x,
+            )
+        relaxed = True
+    F = x * qp.f_max
+    tau = qp.g_act - qp.JT_act @ F
+    brlv = compute_brlv(robot, tau, contacts, F.reshape(-1, 6))
+    feasible = (not relaxed) and brlv.feasible(tol=INEQ_TOL)
+    wrenches = F.reshape(-1, 6)
+    wrenches.setflags(write=False)
+    tau.setflags(write=False)
+    return WrenchSolution(wrenches, tau, brlv, feasible, relaxed, solver, eq, viol, t, qp)
+
+
+__all__ = [
+    "TESTED_SOLVERS",
+    "NoSolutionFound",
+    "WrenchQP",
+    "WrenchSolution",
+    "build_wrench_qp",
+    "check_solver",
+    "contact_jacobians",
+    "optimize_brlv",
+]

@@ -1,0 +1,76 @@
+"""TFM limits (Eq. 3) and the BRLV normaliser."""
+
+import numpy as np
+import pytest
+
+from planner.contact import F0_HAND_LADDER, F_CST_HAND, ContactState, TFMLimits, scale_f_cst
+from planner.exceptions import InvalidInput
+
+
+def test_friction_cone_rows():
+    """A wrench is inside Eq. 3 exactly when friction, CoP and torsion bounds hold."""
+    lim = TFMLimits(mu_xy=0.5, mu_z=0.1, l_x=0.1, l_y=0.05)
+    fz = 100.0
+    assert lim.violation([49.9, -49.9, fz, 4.9, -9.9, 9.9]) < 0
+    assert lim.violation([50.1, 0, fz, 0, 0, 0]) == pytest.approx(0.1)
+    assert lim.violation([0, 0, fz, 5.1, 0, 0]) == pytest.approx(0.1)  # n_x <= l_y f_z
+    assert lim.violation([0, 0, fz, 0, 10.1, 0]) == pytest.approx(0.1)  # n_y <= l_x f_z
+    assert lim.violation([0, 0, -1.0, 0, 0, 0]) == pytest.approx(1.0)  # unilateral
+
+
+def test_allowance_lets_a_hand_pull():
+    """F0 lets a grasp pull and shear without normal force, up to the allowance."""
+    lim = TFMLimits(f0=F0_HAND_LADDER, f_cst=F_CST_HAND)
+    # pulling (f_z < 0) also shrinks the friction bound: |f_x| <= 0.3 f_z + 50 = 35.3 N
+    assert lim.violation([35, 0, -49, 7.5, 0, 0]) < 0
+    assert lim.violation([36, 0, -49, 0, 0, 0]) > 0
+    assert lim.violation([0, 0, -51, 0, 0, 0]) > 0
+
+
+def test_f_max_is_m_plus_f_cst_plus_f0():
+    """F_max = M+ F_cst + F0 with the paper's hand values."""
+    lim = TFMLimits(mu_xy=0.3, mu_z=0.1, l_x=0.05, l_y=0.05, f0=F0_HAND_LADDER, f_cst=F_CST_HAND)
+    np.testing.assert_allclose(lim.f_max(), [65, 65, 100, 12.5, 12.5, 15])
+
+
+def test_mass_scaling_of_f_cst():
+    """F_cst scales with robot mass / 58 kg, F0 does not."""
+    lim = scale_f_cst(TFMLimits(f0=F0_HAND_LADDER, f_cst=F_CST_HAND), 116.0)
+    np.testing.assert_allclose(lim.f_cst, [0, 0, 100, 0, 0, 0])
+    np.testing.assert_allclose(lim.f0, F0_HAND_LADDER)
+
+
+@pytest.mark.parametrize(
+    "kwargs",
+    [
+        {"mu_xy": -0.1},
+        {"mu_z": float("nan")},
+        {"f0": [1, 2, 3]},
+        {"f_cst": [0, 0, -1, 0, 0, 0]},
+        {"bilateral": "yes"},
+        {"l_x": "0.05"},
+    ],
+)
+def test_bad_limits_name_the_field(kwargs):
+    """Malformed limits raise InvalidInput naming the field."""
+    with pytest.raises(InvalidInput) as e:
+        TFMLimits(**kwargs)
+    assert next(iter(kwargs)) in str(e.value)
+
+
+def test_contact_state_rejects_nan_and_bad_rotation():
+    """A NaN position or a non-rotation matrix is refused, naming the field."""
+    with pytest.raises(InvalidInput, match="position"):
+        ContactState("left_foot", [0, np.nan, 0], np.eye(3))
+    with pytest.raises(InvalidInput, match="rotation"):
+        ContactState("left_foot", [0, 0, 0], 2 * np.eye(3))
+
+
+def test_round_trip_dict():
+    """to_dict / from_dict reproduce the limits; unknown keys are refused."""
+    lim = TFMLimits(mu_xy=0.7, bilateral=True, f0=F0_HAND_LADDER, f_cst=F_CST_HAND)
+    back = TFMLimits.from_dict(lim.to_dict())
+    np.testing.assert_array_equal(back.f_max(), lim.f_max())
+    assert back.bilateral
+    with pytest.raises(InvalidInput, match="unknown keys"):
+        TFMLimits.from_dict({**lim.to_dict(), "mu": 1})

@@ -1,0 +1,124 @@
+"""The wrench QP (Eq. 1-3), checked against RNEA and across solvers."""
+
+import numpy as np
+import pinocchio as pin
+import pytest
+from conftest import stance_at
+
+from planner.contact import TFMLimits
+from planner.exceptions import InfeasibleStance, LimbNotFound, SolverNotFound
+from planner.statics import TESTED_SOLVERS, build_wrench_qp, optimize_brlv
+from planner.verify import check_state
+
+
+@pytest.mark.parametrize("solver", TESTED_SOLVERS)
+def test_double_support_equilibrium(talos, double_support, solver):
+    """The QP's wrenches hold Talos in static equilibrium (RNEA) within every limit."""
+    q, contacts = double_support
+    sol = optimize_brlv(talos, q, contacts, solver)
+    assert sol.feasible and not sol.relaxed
+    check = check_state(talos, q, contacts, sol.wrenches, sol.tau)
+    assert check.base_residual_mg < 1e-6
+    assert check.torque_mismatch < 1e-6
+    assert check.wrench_violation < 1e-6
+    assert check.brlv_max == pytest.approx(sol.brlv_max, abs=1e-9)
+    assert check.ok()
+    # total normal force carries the weight
+    assert sol.wrenches[:, 2].sum() == pytest.approx(talos.mass * 9.81, rel=1e-3)
+
+
+def _four_contact_state(robot):
+    """Talos in half-sitting with hands holding where they are (a 4-contact stance)."""
+    q = np.array(robot.q_reference)
+    hands = TFMLimits(f0=(50, 50, 50, 10, 10, 10), f_cst=(0, 0, 50, 0, 0, 0))
+    contacts = stance_at(robot, q, ["right_foot", "left_foot"]) + stance_at(
+        robot, q, ["right_hand", "left_hand"], hands
+    )
+    return q, contacts
+
+
+def test_solvers_agree(talos):
+    """daqp, quadprog and osqp give the same normalised wrenches within 1e-4."""
+    q, contacts = _four_contact_state(talos)
+    xs = {}
+    for s in TESTED_SOLVERS:
+        sol = optimize_brlv(talos, q, contacts, s)
+        xs[s] = sol.wrenches.ravel() / sol.qp.f_max
+    for s in TESTED_SOLVERS[1:]:
+        np.testing.assert_allclose(xs[s], xs["daqp"], atol=1e-4)
+
+
+def test_minimum_of_the_brlv_norm(talos):
+    """No feasible perturbation in the null space of Eq. 1 lowers the objective."""
+    q, contacts = _four_contact_state(talos)
+    sol = optimize_brlv(talos, q, contacts, "daqp")
+    pb = sol.qp.problem
+    x = sol.wrenches.ravel() / sol.qp.f_max
+
+    def cost(v):
+        return 0.5 * v @ pb.P @ v + pb.q @ v
+
+    _, _, vt = np.linalg.svd(pb.A)
+    null = vt[pb.A.shape[0] :]
+    rng = np.random.default_rng(0)
+    for _ in range(200):
+        dx = null.T @ rng.normal(size=null.shape[0]) * 1e-3
+        y = x + dx
+        if np.all(pb.G @ y <= pb.h) and np.all(np.abs(y) <= 1):
+            assert cost(y) >= cost(x) - 1e-12
+
+
+def test_single_foot_off_balance_is_infeasible(talos):
+    """Standing on one foot with the CoM between the feet has no equilibrium."""
+    q = np.array(talos.q_reference)
+    contacts = stance_at(talos, q, ["right_foot"])
+    with pytest.raises(InfeasibleStance) as e:
+        optimize_brlv(talos, q, contacts, "daqp")
+    assert e.value.problem is not None  # the evidence is kept
+
+
+def test_torque_limits_make_a_stance_infeasible_not_wrong(talos):
+    """With tiny torque limits the stance is reported infeasible, with BRLV > 1."""
+    from planner.robot import load_robot
+
+    weak = load_robot("talos", torque_scale=0.02)
+    q = np.array(weak.q_reference)
+    contacts = stance_at(weak, q, ["right_foot", "left_foot"])
+    sol = optimize_brlv(weak, q, contacts, "daqp")
+    assert not sol.feasible and sol.relaxed
+    assert sol.brlv_max > 1
+    assert any(kind == "joint" for kind, _, _ in sol.brlv.above_one())
+    # the relaxed solution still satisfies equilibrium exactly
+    assert check_state(weak, q, contacts, sol.wrenches, sol.tau).base_residual_mg < 1e-6
+
+
+def test_bad_input(talos, double_support):
+    """Unknown solver or limb raise errors naming them."""
+    q, contacts = double_support
+    with pytest.raises(SolverNotFound, match="gurobi"):
+        optimize_brlv(talos, q, contacts, "gurobi")
+    from planner.contact import ContactState
+
+    bad = [ContactState("tail", [0, 0, 0], np.eye(3))]
+    with pytest.raises(LimbNotFound, match="tail"):
+        optimize_brlv(talos, q, bad, "daqp")
+
+
+def test_build_is_inspectable(talos, double_support):
+    """The built QP has 6 equality rows (Eq. 1) and 12 variables for two contacts."""
+    q, contacts = double_support
+    qp = build_wrench_qp(talos, q, contacts)
+    assert qp.problem.A.shape == (6, 12)
+    assert qp.problem.P.shape == (12, 12)
+    np.testing.assert_allclose(qp.problem.P, qp.problem.P.T)
+    assert np.all(np.linalg.eigvalsh(qp.problem.P) > 0)
+
+
+def test_g1_stance(g1):
+    """G1 stands on two feet within its limits (RNEA check)."""
+    q = np.array(g1.q_reference)
+    d = g1.model.createData()
+    pin.framesForwardKinematics(g1.model, d, q)
+    contacts = stance_at(g1, q, ["right_foot", "left_foot"])
+    sol = optimize_brlv(g1, q, contacts, "quadprog")
+    assert check_state(g1, q, contacts, sol.wrenches, sol.tau).ok()
