@@ -179,3 +179,31 @@ class ContactState:
     def __repr__(self) -> str:
         p = np.array2string(self.position, precision=3)
         return f"ContactState({self.limb!r}, position={p}, label={self.label!r})"
+
+
+F_CST_SCALINGS = ("mass", "literal")
+
+
+def contact_from_candidate(limb: str, candidate, robot_mass: float, f_cst_scaling: str = "mass"):
+    """A :class:`ContactState` for ``limb`` on a scene candidate.
+
+    Args:
+        limb: limb name.
+        candidate: any object with ``position`` (3,) [m], ``rotation`` (3, 3) (world),
+            ``limits`` (:class:`TFMLimits`, the paper's literal F_cst) and ``name``.
+        robot_mass: robot mass [kg].
+        f_cst_scaling: ``"mass"`` scales F_cst by ``robot_mass / 58 kg`` (default: the paper's
+            values are for the 58 kg HRP-2), ``"literal"`` keeps the paper's values.
+    """
+    if f_cst_scaling not in F_CST_SCALINGS:
+        raise InvalidInput("f_cst_scaling", f_cst_scaling, f"must be one of {F_CST_SCALINGS}")
+    limits = candidate.limits
+    if f_cst_scaling == "mass":
+        limits = scale_f_cst(limits, robot_mass)
+    return ContactState(
+        limb,
+        candidate.position,
+        candidate.rotation,
+        limits,
+        label=str(getattr(candidate, "name", "")),
+    )

@@ -1,0 +1,777 @@
+"""Scene generators with the paper's parameters as defaults (Noda et al., Sections III-V).
+
+Every generator returns a validated :class:`~scenes.scene.Scene` whose ``params`` hold all of
+its arguments, so ``make_scene(scene.name, **scene.params)`` rebuilds it exactly.
+
+World frame, z up, [m]; the robot (Talos-sized: hips ~0.9 m, shoulders ~1.3 m, arm reach
+~0.6 m, sole 0.21 x 0.13 m) starts standing at the origin facing +x with its soles on z = 0 at
+y = +-0.085. Conventions of the contact frames (z = outward surface normal, into the robot):
+
+* feet: contact x is the world +x (toward the climb) projected on the surface;
+* hands on a bar (rail, rung, roof-edge bar): contact x lies along the bar axis, so Talos'
+  fingers close across it; z points from the bar toward the robot. Bars along y use
+  x = -y (both hands). The step ladder's rails, nearly vertical, use x = +axis (up the rail)
+  for the left hand and x = -axis for the right hand, the wrist roll of an arm reaching forward;
+* hands on flat tops (tread edges, seat): z up, x = -y (along the edge);
+* rock faces: z is the face normal, x the world +x projected on the face (world +z for faces
+  that look at the robot); the yaw about the normal is a convention, not a constraint.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from typing import Any
+
+import numpy as np
+
+from planner.contact import F0_HAND_LADDER, F_CST_FOOT, F_CST_HAND, TFMLimits
+from planner.exceptions import InvalidInput, SceneError
+from planner.geometry import Body, Box, Cylinder, rotation_about
+from scenes.scene import Candidate, Scene, contact_rotation
+
+#: The paper's planner parameters (Sections III-A and III-C, Figs. 3, 8, 10).
+PLANNER_STEP_LADDER = {"alpha": 1.4, "beta": 1.0, "gamma": 1.0, "torque_scale": 0.4}
+PLANNER_VERTICAL_LADDER = {"alpha": 1.4, "beta": 1.0, "gamma": 1.0, "torque_scale": 0.7}
+PLANNER_ROCK_WALL = {"alpha": 1.5, "beta": 10.0, "gamma": 1.0, "torque_scale": 0.7}
+
+#: Lateral position [m] of the soles in the start stance.
+START_FOOT_Y = 0.085
+_SIDES = (("left", 1.0), ("right", -1.0))
+_EX, _EY, _EZ = np.eye(3)
+
+
+# -- helpers -----------------------------------------------------------------------------------
+def foot_limits(mu: float = 0.3, mu_z: float = 0.1, half_size: float = 0.05) -> TFMLimits:
+    """TFM limits of a foot contact: F0 = 0, the paper's F_cst of 500 N."""
+    return TFMLimits(mu_xy=mu, mu_z=mu_z, l_x=half_size, l_y=half_size, f_cst=F_CST_FOOT)
+
+
+def hand_limits(
+    mu: float = 0.3,
+    mu_z: float = 0.1,
+    half_size: float = 0.05,
+    f0: Sequence[float] = F0_HAND_LADDER,
+) -> TFMLimits:
+    """TFM limits of a hand contact: allowance ``f0`` [N, N m], the paper's F_cst of 50 N."""
+    return TFMLimits(mu_xy=mu, mu_z=mu_z, l_x=half_size, l_y=half_size, f0=f0, f_cst=F_CST_HAND)
+
+
+def _positive(name: str, value: float) -> float:
+    v = float(value)
+    if not math.isfinite(v) or v <= 0:
+        raise InvalidInput(name, value, "must be positive and finite")
+    return v
+
+
+class _Builder:
+    """Collects bodies and candidates, then makes a validated scene."""
+
+    def __init__(self):
+        self.bodies: list[Body] = []
+        self.candidates: list[Candidate] = []
+
+    def body(self, b: Body) -> int:
+        self.bodies.append(b)
+        return len(self.bodies) - 1
+
+    def add(self, name, kind, limbs, position, rotation, half_extents, limits, body, variant=""):
+        self.candidates.append(
+            Candidate(
+                name=name,
+                kind=kind,
+                variant=variant,
+                limbs=tuple(limbs),
+                position=np.asarray(position, dtype=float),
+                rotation=rotation,
+                half_extents=half_extents,
+                limits=limits,
+                body=body,
+            )
+        )
+        return name
+
+    def build(self, name, stances, target_direction, goal, params, planner, seed=None) -> Scene:
+        return Scene(
+            name=name,
+            bodies=tuple(self.bodies),
+            candidates=tuple(self.candidates),
+            stances=stances,
+            target_direction=target_direction,
+            goal=goal,
+            params=_plain_params(params),
+            seed=seed,
+            planner=dict(planner),
+        ).validate()
+
+
+def _plain_params(params: dict) -> dict:
+    out = {}
+    for k, v in params.items():
+        if isinstance(v, tuple | list | np.ndarray):
+            v = [float(x) if not isinstance(x, int | bool) else x for x in np.asarray(v).tolist()]
+        elif isinstance(v, np.generic):
+            v = v.item()
+        out[k] = v
+    return out
+
+
+def _bar_candidate(b: _Builder, name, kind, body, s, normal, x_sign, limbs, limits, variant=""):
+    """Hand grasp on cylinder ``body`` at axial offset ``s`` [m] from its centre.
+
+    The contact point is on the surface in the direction of ``normal`` (made perpendicular to
+    the axis); contact x is ``x_sign`` times the cylinder axis.
+    """
+    cyl = b.bodies[body]
+    a = cyl.axis
+    n = np.asarray(normal, dtype=float)
+    n = n - (n @ a) * a
+    n = n / np.linalg.norm(n)
+    p = cyl.position + s * a + cyl.radius * n
+    R = contact_rotation(n, x_sign * a)
+    return b.add(name, kind, limbs, p, R, (0.05, cyl.radius), limits, body, variant)
+
+
+def _floor(b: _Builder, xs: Sequence[float], limits: TFMLimits, size=(6.0, 6.0, 0.1)) -> int:
+    """Floor box (top at z = 0) and foot candidates ``floor/<side>/<k>`` at x = xs[k]."""
+    fb = b.body(Box(size=size, position=(0.5, 0.0, -size[2] / 2), name="floor"))
+    for k, x in enumerate(xs):
+        for side, sgn in _SIDES:
+            b.add(
+                f"floor/{side}/{k}",
+                "floor",
+                (f"{side}_foot",),
+                (x, sgn * START_FOOT_Y, 0.0),
+                np.eye(3),
+                (0.105, 0.065),
+                limits,
+                fb,
+            )
+    return fb
+
+
+_START = {"left_foot": "floor/left/0", "right_foot": "floor/right/0"}
+
+
+def _tilted(angle_deg: float, up: bool) -> np.ndarray:
+    """Unit vector toward the robot (-x) tilted ``angle_deg`` up (+z) or down (-z)."""
+    a = math.radians(angle_deg)
+    return np.array([-math.cos(a), 0.0, math.sin(a) if up else -math.sin(a)])
+
+
+def _hand_variants(tilt_deg: float) -> dict[str, np.ndarray]:
+    """Grasp normals on a horizontal bar: "h" toward the robot, "u"/"d" tilted up/down."""
+    return {"h": -_EX, "u": _tilted(tilt_deg, True), "d": _tilted(tilt_deg, False)}
+
+
+# -- step ladder -------------------------------------------------------------------------------
+def step_ladder(
+    slope_deg: float = 70.0,
+    rises: Sequence[float] = (0.2,) * 6,
+    *,
+    base_distance: float = 0.42,
+    tread_depth: float = 0.14,
+    tread_width: float = 0.60,
+    tread_thickness: float = 0.03,
+    foot_setback: float = 0.06,
+    foot_y: float = 0.10,
+    hand_setback: float = 0.03,
+    hand_y: float = 0.20,
+    rail_y: float = 0.33,
+    rail_radius: float = 0.02,
+    rail_extension: float = 1.0,
+    rail_spacing: float = 0.10,
+    rail_min_height: float = 0.30,
+    balance_hand_height: float = 1.10,
+    climb_steps: int = 2,
+    mu: float = 0.3,
+    mu_z: float = 0.1,
+    contact_half_size: float = 0.05,
+) -> Scene:
+    """The paper's step ladder (Figs. 1, 3-4, 7, 13): 70 deg, 0.2 m rises, hands on rails.
+
+    The treads' front edges lie on the line ``x = base_distance + z / tan(slope)`` (world xz
+    plane). Tread ``i`` (1-based) has its top at ``z_i = sum(rises[:i])`` and spans
+    ``[x_i, x_i + tread_depth]`` in x and ``tread_width`` in y. Two side rails (cylinders of
+    ``rail_radius``) run along the slope through the front-edge line at ``y = +-rail_y``, from
+    the floor to ``rail_extension`` above the top tread.
+
+    Candidates: ``floor/<side>/0`` (start, soles at y = +-0.085), ``step<i>/<side>`` (feet,
+    ``foot_setback`` behind the front edge at y = +-foot_y, z up, x forward),
+    ``step<i>/<side>_hand`` (hands on the tread top ``hand_setback`` behind the front edge),
+    ``rail_<side>/<k>`` (grasps every ``rail_spacing`` of height from ``rail_min_height``,
+    contact z perpendicular to the rail toward the robot). Hands use only their own side.
+
+    Stances: ``start`` (both feet on the floor) and ``balance`` (paper Figs. 3-4: right foot on
+    the first tread, both hands on the rails at the grasp nearest ``balance_hand_height``
+    above that tread, left foot free). Goal: CoM rise of ``sum(rises[:climb_steps])`` [m].
+    TFM (paper Fig. 3): mu_xy, mu_z, l_x = l_y = ``contact_half_size`` for all contacts,
+    hands F0 = (50 50 50 10 10 10); planner gamma 1.0, alpha 1.4, beta 1.0, tau_max 0.4 x.
+
+    Args:
+        slope_deg: slope of the front-edge line from the horizontal [deg], in (0, 90].
+        rises: height of each tread above the previous one [m].
+        base_distance: x [m] of the front-edge line at floor level (the toes are at ~0.1 m).
+        (others): dimensions [m] as named; ``climb_steps`` the number of treads of the goal.
+    """
+    params = dict(locals())
+    if not 0 < slope_deg <= 90:
+        raise InvalidInput("slope_deg", slope_deg, "must be in (0, 90]")
+    rises = [_positive("rises", r) for r in rises]
+    if not rises:
+        raise InvalidInput("rises", rises, "needs at least one tread")
+    if not 1 <= climb_steps <= len(rises):
+        raise InvalidInput("climb_steps", climb_steps, f"must be in [1, {len(rises)}]")
+    if rail_y - rail_radius <= tread_width / 2:
+        raise InvalidInput("rail_y", rail_y, "rails must clear the treads (rail_y - r > width/2)")
+    s = math.radians(slope_deg)
+    cot = math.cos(s) / math.sin(s)
+    up = np.array([math.cos(s), 0.0, math.sin(s)])  # rail axis, up the slope
+    toward = np.array([-math.sin(s), 0.0, math.cos(s)])  # perpendicular, toward the robot
+
+    def edge_x(z: float) -> float:
+        return base_distance + z * cot
+
+    b = _Builder()
+    feet = foot_limits(mu, mu_z, contact_half_size)
+    hands = hand_limits(mu, mu_z, contact_half_size)
+    _floor(b, (0.0,), feet)
+
+    z = 0.0
+    for i, rise in enumerate(rises, start=1):
+        z += rise
+        x0 = edge_x(z)
+        t = b.body(
+            Box(
+                size=(tread_depth, tread_width, tread_thickness),
+                position=(x0 + tread_depth / 2, 0.0, z - tread_thickness / 2),
+                name=f"step{i}",
+            )
+        )
+        half = (min(foot_setback, tread_depth - foot_setback), foot_y)
+        for side, sgn in _SIDES:
+            b.add(
+                f"step{i}/{side}",
+                "step",
+                (f"{side}_foot",),
+                (x0 + foot_setback, sgn * foot_y, z),
+                np.eye(3),
+                half,
+                feet,
+                t,
+            )
+        for side, sgn in _SIDES:
+            b.add(
+                f"step{i}/{side}_hand",
+                "step",
+                (f"{side}_hand",),
+                (x0 + hand_setback, sgn * hand_y, z),
+                contact_rotation(_EZ, -_EY),
+                (0.05, hand_setback),
+                hands,
+                t,
+            )
+    z_top = z
+
+    z_lo, z_hi = rail_radius, z_top + rail_extension
+    length = (z_hi - z_lo) / math.sin(s)
+    z_mid = (z_lo + z_hi) / 2
+    rail_R = np.column_stack([toward, np.cross(up, toward), up])
+    heights = np.arange(rail_min_height, z_hi - 0.05 + 1e-9, rail_spacing)
+    rails = {}
+    for side, sgn in _SIDES:
+        r = b.body(
+            Cylinder(
+                radius=rail_radius,
+                length=length,
+                position=(edge_x(z_mid), sgn * rail_y, z_mid),
+                rotation=rail_R,
+                name=f"rail_{side}",
+            )
+        )
+        x_sign = 1.0 if side == "left" else -1.0
+        names = []
+        for k, hz in enumerate(heights):
+            offset = (hz - z_mid) / math.sin(s)
+            names.append(
+                _bar_candidate(
+                    b,
+                    f"rail_{side}/{k}",
+                    "rail",
+                    r,
+                    offset,
+                    toward,
+                    x_sign,
+                    (f"{side}_hand",),
+                    hands,
+                )
+            )
+        rails[side] = names
+
+    k_bal = int(np.argmin(np.abs(heights - (rises[0] + balance_hand_height))))
+    stances = {
+        "start": dict(_START),
+        "balance": {
+            "right_foot": "step1/right",
+            "right_hand": rails["right"][k_bal],
+            "left_hand": rails["left"][k_bal],
+        },
+    }
+    goal = {"height": float(sum(rises[:climb_steps]))}
+    return b.build("step_ladder", stances, _EZ, goal, params, PLANNER_STEP_LADDER)
+
+
+# -- vertical ladder ---------------------------------------------------------------------------
+def vertical_ladder(
+    rung_spacing: float = 0.2,
+    n_rungs: int = 20,
+    *,
+    ladder_distance: float = 0.45,
+    rung_radius: float = 0.02,
+    rail_y: float = 0.25,
+    rail_radius: float = 0.025,
+    rail_extension: float = 1.0,
+    foot_y: float = 0.10,
+    hand_y: float = 0.18,
+    foot_tilt_deg: float = 15.0,
+    hand_tilt_deg: float = 45.0,
+    climb_steps: int = 5,
+    balance_hand_height: float = 1.05,
+    mu: float = 0.3,
+    mu_z: float = 0.1,
+    contact_half_size: float = 0.05,
+) -> Scene:
+    """The paper's vertical ladder (Figs. 8-9): 90 deg, cylindrical rungs every 0.2 m.
+
+    Rung ``k`` (1-based) is a cylinder along y at ``x = ladder_distance``, ``z = k *
+    rung_spacing``, spanning the two vertical rails at ``y = +-rail_y``.
+
+    Candidates: ``floor/<side>/0`` (start); per rung and foot three footholds
+    ``rung<k>/<side>/<v>`` at y = +-foot_y (paper Fig. 9): ``a`` normal vertical, ``b`` tilted
+    ``foot_tilt_deg`` toward the robot (-x), ``c`` tilted the same away from it; per rung and
+    hand three grasps ``rung<k>/<side>_hand/<v>`` at y = +-hand_y with the normal ``h``
+    horizontal toward the robot, ``u``/``d`` tilted ``hand_tilt_deg`` up/down.
+
+    Stances: ``start`` (on the floor in front of the ladder) and ``balance`` (right foot on
+    ``rung1/right/b``, hands on the rung nearest ``balance_hand_height`` above it, grasp ``h``).
+    Goal: CoM rise of ``climb_steps * rung_spacing`` (the paper climbs 5 rungs).
+    TFM (paper Fig. 8): mu 0.3, mu_z 0.1, l 0.05, hands F0 = (50 50 50 10 10 10); planner
+    alpha 1.4, beta 1.0, gamma 1.0, tau_max 0.7 x.
+    """
+    params = dict(locals())
+    rung_spacing = _positive("rung_spacing", rung_spacing)
+    if isinstance(n_rungs, bool) or not isinstance(n_rungs, int) or n_rungs < 2:
+        raise InvalidInput("n_rungs", n_rungs, "must be an integer >= 2")
+    if not 1 <= climb_steps < n_rungs:
+        raise InvalidInput("climb_steps", climb_steps, f"must be in [1, {n_rungs - 1}]")
+    if max(foot_y, hand_y) + 0.02 > rail_y - rail_radius:
+        raise InvalidInput("rail_y", rail_y, "rails must clear the foot and hand candidates")
+    b = _Builder()
+    feet = foot_limits(mu, mu_z, contact_half_size)
+    hands = hand_limits(mu, mu_z, contact_half_size)
+    _floor(b, (0.0,), feet)
+    z_top = n_rungs * rung_spacing
+    for side, sgn in _SIDES:
+        h = z_top + rail_extension
+        b.body(
+            Cylinder(
+                radius=rail_radius,
+                length=h,
+                position=(ladder_distance, sgn * rail_y, h / 2),
+                name=f"rail_{side}",
+            )
+        )
+    t = math.radians(foot_tilt_deg)
+    foot_normals = {
+        "a": _EZ,
+        "b": np.array([-math.sin(t), 0.0, math.cos(t)]),
+        "c": np.array([math.sin(t), 0.0, math.cos(t)]),
+    }
+    grasps = _hand_variants(hand_tilt_deg)
+    along_y = rotation_about("x", -math.pi / 2)  # local z -> world +y
+    for k in range(1, n_rungs + 1):
+        rz = k * rung_spacing
+        r = b.body(
+            Cylinder(
+                radius=rung_radius,
+                length=2 * rail_y,
+                position=(ladder_distance, 0.0, rz),
+                rotation=along_y,
+                name=f"rung{k}",
+            )
+        )
+        for side, sgn in _SIDES:
+            for v, n in foot_normals.items():
+                p = np.array([ladder_distance, sgn * foot_y, rz]) + rung_radius * n
+                b.add(
+                    f"rung{k}/{side}/{v}",
+                    "rung",
+                    (f"{side}_foot",),
+                    p,
+                    contact_rotation(n, _EX),
+                    (rung_radius, 0.08),
+                    feet,
+                    r,
+                    variant=v,
+                )
+        for side, sgn in _SIDES:
+            for v, n in grasps.items():
+                _bar_candidate(
+                    b,
+                    f"rung{k}/{side}_hand/{v}",
+                    "rung",
+                    r,
+                    sgn * hand_y,
+                    n,
+                    -1.0,
+                    (f"{side}_hand",),
+                    hands,
+                    variant=v,
+                )
+    k_bal = round((rung_spacing + balance_hand_height) / rung_spacing)
+    k_bal = min(max(k_bal, 2), n_rungs)
+    stances = {
+        "start": dict(_START),
+        "balance": {
+            "right_foot": "rung1/right/b",
+            "right_hand": f"rung{k_bal}/right_hand/h",
+            "left_hand": f"rung{k_bal}/left_hand/h",
+        },
+    }
+    goal = {"height": climb_steps * rung_spacing}
+    return b.build("vertical_ladder", stances, _EZ, goal, params, PLANNER_VERTICAL_LADDER)
+
+
+# -- rock wall ---------------------------------------------------------------------------------
+_FACE_LABELS = ("+x", "-x", "+y", "-y", "+z", "-z")
+
+
+def rock_wall(
+    seed: int | None = 0,
+    n_rocks: int = 150,
+    size_range: tuple[float, float] = (0.10, 0.20),
+    width: float = 1.5,
+    height: float = 3.0,
+    *,
+    wall_distance: float = 0.5,
+    wall_thickness: float = 0.2,
+    min_rock_height: float = 0.1,
+    rot_y_range_deg: tuple[float, float] = (80.0, 120.0),
+    rot_x_range_deg: tuple[float, float] = (-30.0, 30.0),
+    protrusion_range: tuple[float, float] = (0.55, 0.9),
+    max_into_wall: float = 0.7,
+    min_clearance: float = 0.005,
+    goal_height: float = 1.5,
+    mu: float = 1.0,
+    contact_half_size: float = 0.10,
+) -> Scene:
+    """The paper's random rock wall (Fig. 10): 150 cubes of 0.10-0.20 m on a 1.5 x 3.0 m wall.
+
+    The wall is a box whose face is the plane ``x = wall_distance`` (facing the robot, -x),
+    ``width`` wide (centred on y = 0) and ``height`` high from the floor. Each rock is a cube
+    of edge ``U(size_range)`` [m], rotated ``U(rot_y_range_deg)`` about y then
+    ``U(rot_x_range_deg)`` about x (world axes), centred at a uniform y, z over the wall face
+    and at a depth such that a fraction ``U(protrusion_range)`` of its x extent sticks out.
+    All draws come from ``numpy.random.default_rng(seed)`` in a fixed order, so a seed gives the
+    same wall on every machine (``seed=None`` draws a fresh seed and records it).
+
+    Candidates: ``floor/<side>/0`` (start) and, for every exposed face of every cube,
+    ``rock<i>/<face>/hand`` (both hands) and ``rock<i>/<face>/foot`` (both feet), ``<face>``
+    the cube's local axis (``+x`` ... ``-z``). A face is skipped when its normal points into the
+    wall (x component > ``max_into_wall``) or its centre is within ``min_clearance`` [m] of, or
+    inside, another body (buried in the wall, the floor or another rock).
+    TFM (paper Fig. 10): mu_xy = mu_z = 1.0, l_x = l_y = 0.10, F0 = 0; planner alpha 1.5,
+    beta 10.0, gamma 1.0, tau_max 0.7 x. Goal: CoM rise of 1.5 m.
+    """
+    if seed is None:
+        seed = int(np.random.SeedSequence().entropy % (2**63))
+    if isinstance(seed, bool) or not isinstance(seed, int | np.integer):
+        raise InvalidInput("seed", seed, "must be an integer or None")
+    seed = int(seed)
+    params = dict(locals())
+    if isinstance(n_rocks, bool) or not isinstance(n_rocks, int) or n_rocks < 0:
+        raise InvalidInput("n_rocks", n_rocks, "must be a non-negative integer")
+    lo, hi = (float(v) for v in size_range)
+    if not 0 < lo <= hi or not math.isfinite(hi):
+        raise InvalidInput("size_range", size_range, "must satisfy 0 < min <= max")
+    width, height = _positive("width", width), _positive("height", height)
+    if hi >= min(width, height - min_rock_height):
+        raise InvalidInput("size_range", size_range, "rocks must fit on the wall")
+    rng = np.random.default_rng(seed)
+    sizes = rng.uniform(lo, hi, n_rocks)
+    u_y = rng.uniform(0.0, 1.0, n_rocks)
+    u_z = rng.uniform(0.0, 1.0, n_rocks)
+    ang_y = np.radians(rng.uniform(*rot_y_range_deg, n_rocks))
+    ang_x = np.radians(rng.uniform(*rot_x_range_deg, n_rocks))
+    protrusion = rng.uniform(*protrusion_range, n_rocks)
+
+    b = _Builder()
+    rock_feet = TFMLimits(
+        mu_xy=mu, mu_z=mu, l_x=contact_half_size, l_y=contact_half_size, f_cst=F_CST_FOOT
+    )
+    rock_hands = TFMLimits(
+        mu_xy=mu, mu_z=mu, l_x=contact_half_size, l_y=contact_half_size, f_cst=F_CST_HAND
+    )
+    _floor(b, (0.0,), foot_limits())
+    b.body(
+        Box(
+            size=(wall_thickness, width, height),
+            position=(wall_distance + wall_thickness / 2, 0.0, height / 2),
+            name="wall",
+        )
+    )
+    first_rock = len(b.bodies)
+    for i in range(n_rocks):
+        s = sizes[i]
+        R = rotation_about("x", ang_x[i]) @ rotation_about("y", ang_y[i])
+        half_x = s / 2 * np.abs(R[0]).sum()  # half extent of the cube along world x
+        x = wall_distance - protrusion[i] * 2 * half_x + half_x
+        y = -width / 2 + s / 2 + u_y[i] * (width - s)
+        z = min_rock_height + s / 2 + u_z[i] * (height - min_rock_height - s)
+        b.body(Box(size=(s, s, s), position=(x, y, z), rotation=R, name=f"rock{i}"))
+
+    # faces: centre, normal, label per rock
+    for i in range(n_rocks):
+        bi = first_rock + i
+        cube = b.bodies[bi]
+        h = cube.size[0] / 2
+        normals = np.vstack([cube.rotation.T, -cube.rotation.T])[[0, 3, 1, 4, 2, 5]]
+        centres = cube.position + h * normals
+        keep = normals[:, 0] <= max_into_wall
+        for j, other in enumerate(b.bodies):
+            if j == bi or not keep.any():
+                continue
+            if np.linalg.norm(other.position - cube.position) > other.bounding_radius + 2 * h:
+                continue
+            d, _ = other.signed_distance(centres)
+            keep &= d >= min_clearance
+        for f in np.flatnonzero(keep):
+            n = normals[f]
+            hint = _EX if abs(n[0]) < 0.7 else _EZ
+            R = contact_rotation(n, hint)
+            label = _FACE_LABELS[f]
+            for kind, limbs, lim in (
+                ("hand", ("right_hand", "left_hand"), rock_hands),
+                ("foot", ("right_foot", "left_foot"), rock_feet),
+            ):
+                b.add(f"rock{i}/{label}/{kind}", "rock", limbs, centres[f], R, (h, h), lim, bi)
+    goal = {"height": float(goal_height)}
+    return b.build(
+        "rock_wall", {"start": dict(_START)}, _EZ, goal, params, PLANNER_ROCK_WALL, seed=seed
+    )
+
+
+# -- car entry ---------------------------------------------------------------------------------
+def car_entry(
+    step_height: float = 0.3,
+    *,
+    sill_distance: float = 0.45,
+    sill_depth: float = 0.15,
+    sill_bottom: float = 0.10,
+    door_width: float = 1.0,
+    car_floor_height: float = 0.25,
+    car_floor_depth: float = 0.80,
+    car_floor_thickness: float = 0.10,
+    seat_height: float = 0.65,
+    seat_depth: float = 0.45,
+    bar_height: float = 1.4,
+    bar_radius: float = 0.02,
+    bar_spacing: float = 0.10,
+    hand_tilt_deg: float = 45.0,
+    foot_y: float = 0.10,
+    mu: float = 0.3,
+    mu_z: float = 0.1,
+    contact_half_size: float = 0.05,
+) -> Scene:
+    """Getting into a car (paper Figs. 1, 17): a 0.30 m sill, the car floor, a seat, a bar.
+
+    The car is on the robot's +x side: the sill (door threshold, top at ``step_height``) spans
+    ``[sill_distance, sill_distance + sill_depth]`` in x and ``door_width`` in y; behind it the
+    car floor (top at ``car_floor_height``) runs ``car_floor_depth`` in x; a bench seat (top at
+    ``seat_height``) fills its last ``seat_depth``. A roof-edge bar (cylinder along y) at
+    ``bar_height`` above the middle of the sill gives the hands a grasp.
+
+    Candidates: ``floor/<side>/<k>`` (k = 0 start, 1 at x = 0.15), ``sill/<side>``,
+    ``car_floor/<side>/<k>`` (feet, two rows), ``seat/<side>_hand`` (hands pushing on the seat
+    top), ``bar/<k>/<v>`` (both hands, every ``bar_spacing`` along the bar, normals ``h``
+    toward the robot, ``u``/``d`` tilted ``hand_tilt_deg`` up/down).
+    Stances: ``start`` (on the floor beside the car, facing it), ``goal`` (both feet on the car
+    floor). Goal: both feet on ``car_floor`` candidates; target direction +x.
+    TFM as the step ladder (mu 0.3, mu_z 0.1, l 0.05, hands F0 (50 50 50 10 10 10)); the paper
+    gives no planner gains for the car, the step ladder's are used (tau_max 0.4 x, real robot).
+    """
+    params = dict(locals())
+    step_height = _positive("step_height", step_height)
+    if not 0 < car_floor_height <= step_height:
+        raise InvalidInput("car_floor_height", car_floor_height, "must be in (0, step_height]")
+    if not seat_height > car_floor_height or not seat_depth < car_floor_depth - 0.3:
+        raise InvalidInput("seat_height", seat_height, "seat must be above the car floor")
+    b = _Builder()
+    feet = foot_limits(mu, mu_z, contact_half_size)
+    hands = hand_limits(mu, mu_z, contact_half_size)
+    _floor(b, (0.0, 0.15), feet)
+    x_in = sill_distance + sill_depth
+    sill = b.body(
+        Box(
+            size=(sill_depth, door_width, step_height - sill_bottom),
+            position=(sill_distance + sill_depth / 2, 0.0, (step_height + sill_bottom) / 2),
+            name="sill",
+        )
+    )
+    car_floor = b.body(
+        Box(
+            size=(car_floor_depth, door_width + 0.2, car_floor_thickness),
+            position=(x_in + car_floor_depth / 2, 0.0, car_floor_height - car_floor_thickness / 2),
+            name="car_floor",
+        )
+    )
+    x_seat = x_in + car_floor_depth - seat_depth
+    seat = b.body(
+        Box(
+            size=(seat_depth, door_width, seat_height - car_floor_height),
+            position=(x_seat + seat_depth / 2, 0.0, (seat_height + car_floor_height) / 2),
+            name="seat",
+        )
+    )
+    bar = b.body(
+        Cylinder(
+            radius=bar_radius,
+            length=door_width,
+            position=(sill_distance + sill_depth / 2, 0.0, bar_height),
+            rotation=rotation_about("x", -math.pi / 2),
+            name="bar",
+        )
+    )
+    for side, sgn in _SIDES:
+        b.add(
+            f"sill/{side}",
+            "sill",
+            (f"{side}_foot",),
+            (sill_distance + sill_depth / 2, sgn * foot_y, step_height),
+            np.eye(3),
+            (sill_depth / 2, 0.1),
+            feet,
+            sill,
+        )
+    free = x_seat - x_in
+    for k, x in enumerate((x_in + 0.3 * free, x_in + 0.7 * free)):
+        for side, sgn in _SIDES:
+            b.add(
+                f"car_floor/{side}/{k}",
+                "car_floor",
+                (f"{side}_foot",),
+                (x, sgn * foot_y, car_floor_height),
+                np.eye(3),
+                (0.1, 0.1),
+                feet,
+                car_floor,
+            )
+    for side, sgn in _SIDES:
+        b.add(
+            f"seat/{side}_hand",
+            "seat",
+            (f"{side}_hand",),
+            (x_seat + 0.05, sgn * 0.2, seat_height),
+            contact_rotation(_EZ, -_EY),
+            (0.05, 0.05),
+            hands,
+            seat,
+        )
+    n_bar = math.floor((door_width / 2 - 0.1) / bar_spacing + 1e-9)
+    for k, j in enumerate(range(-n_bar, n_bar + 1)):
+        for v, n in _hand_variants(hand_tilt_deg).items():
+            # the bar's axis is +y: contact x = -y means x_sign = -1
+            _bar_candidate(
+                b,
+                f"bar/{k}/{v}",
+                "bar",
+                bar,
+                j * bar_spacing,
+                n,
+                -1.0,
+                ("right_hand", "left_hand"),
+                hands,
+                variant=v,
+            )
+    stances = {
+        "start": {"left_foot": "floor/left/0", "right_foot": "floor/right/0"},
+        "goal": {"left_foot": "car_floor/left/0", "right_foot": "car_floor/right/0"},
+    }
+    goal = {"feet_on_kind": ["car_floor"]}
+    return b.build("car_entry", stances, _EX, goal, params, PLANNER_STEP_LADDER)
+
+
+# -- flat floor --------------------------------------------------------------------------------
+def flat_floor(
+    *,
+    spacing: float = 0.15,
+    n_back: int = 2,
+    n_forward: int = 8,
+    rows_per_side: int = 2,
+    goal_distance: float = 0.6,
+    mu: float = 0.3,
+    mu_z: float = 0.1,
+    contact_half_size: float = 0.05,
+) -> Scene:
+    """A flat floor with a grid of foot candidates (a sanity scene for the planner).
+
+    Candidates ``floor/x<i>/y<j>`` (both feet) at ``x = i * spacing`` for ``i`` in
+    ``[-n_back, n_forward]`` and ``y = sign(j) * (0.085 + (|j| - 1) * spacing)`` for ``j`` in
+    ``+-1 .. +-rows_per_side``. Stance ``start``: ``floor/x+0/y+1`` (left), ``floor/x+0/y-1``
+    (right). Target direction +x; goal: CoM displacement of ``goal_distance`` [m] along it.
+    """
+    params = dict(locals())
+    spacing = _positive("spacing", spacing)
+    for name in ("n_back", "n_forward", "rows_per_side"):
+        v = params[name]
+        if (
+            isinstance(v, bool)
+            or not isinstance(v, int)
+            or v < (1 if name == "rows_per_side" else 0)
+        ):
+            raise InvalidInput(name, v, "must be a non-negative integer (rows_per_side >= 1)")
+    b = _Builder()
+    feet = foot_limits(mu, mu_z, contact_half_size)
+    extent = 2 * (max(n_back, n_forward) + 2) * spacing + 2
+    fb = b.body(Box(size=(extent, extent, 0.1), position=(0.0, 0.0, -0.05), name="floor"))
+    for i in range(-n_back, n_forward + 1):
+        for j in [*range(-rows_per_side, 0), *range(1, rows_per_side + 1)]:
+            y = math.copysign(START_FOOT_Y + (abs(j) - 1) * spacing, j)
+            b.add(
+                f"floor/x{i:+d}/y{j:+d}",
+                "floor",
+                ("right_foot", "left_foot"),
+                (i * spacing, y, 0.0),
+                np.eye(3),
+                (spacing / 2, spacing / 2),
+                feet,
+                fb,
+            )
+    stances = {"start": {"left_foot": "floor/x+0/y+1", "right_foot": "floor/x+0/y-1"}}
+    goal = {"height": float(goal_distance)}
+    return b.build("flat_floor", stances, _EX, goal, params, PLANNER_STEP_LADDER)
+
+
+# -- registry ----------------------------------------------------------------------------------
+_GENERATORS: dict[str, Callable[..., Scene]] = {
+    "step_ladder": step_ladder,
+    "vertical_ladder": vertical_ladder,
+    "rock_wall": rock_wall,
+    "car_entry": car_entry,
+    "flat_floor": flat_floor,
+}
+#: Names accepted by :func:`make_scene` (and of the packaged scene files).
+SCENES: tuple[str, ...] = tuple(_GENERATORS)
+
+
+def make_scene(name: str, **params: Any) -> Scene:
+    """Build scene ``name`` (one of :data:`SCENES`) with generator keyword ``params``.
+
+    Raises:
+        SceneError: unknown ``name`` (the message lists :data:`SCENES`).
+        TypeError: an unknown parameter for that generator.
+        InvalidInput: a parameter out of range.
+    """
+    if name not in _GENERATORS:
+        raise SceneError("name", f"unknown scene {name!r}; valid scenes: {', '.join(SCENES)}")
+    return _GENERATORS[name](**params)
