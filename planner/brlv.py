@@ -108,8 +108,11 @@ class BRLV:
         """Eq. 5: every element within [-1 - tol, 1 + tol]."""
         return self.max_abs <= 1.0 + tol
 
-    def above_one(self) -> list[tuple[str, str, float]]:
-        """Elements with ``|value| > 1`` as ``(limb or 'joint', component, value)`` (Fig. 3)."""
+    def above_one(self, tol: float = 1e-6) -> list[tuple[str, str, float]]:
+        """Elements with ``|value| > 1 + tol`` as ``(limb or 'joint', component, value)``.
+
+        These are the paper's Fig. 3 (right); ``tol`` ignores QP round-off at the bound.
+        """
         out = [
             ("joint", n, float(v))
             for n, v in zip(self.joint_names, self.tau_all, strict=True)
@@ -117,7 +120,7 @@ class BRLV:
         ]
         for lb in self.limbs.values():
             for name, v in zip(COMPONENTS, np.concatenate([lb.f, lb.n]), strict=True):
-                if abs(v) > 1.0:
+                if abs(v) > 1.0 + tol:
                     out.append((lb.limb, name, float(v)))
         return out
 

@@ -190,16 +190,20 @@ def contact_from_candidate(limb: str, candidate, robot_mass: float, f_cst_scalin
     Args:
         limb: limb name.
         candidate: any object with ``position`` (3,) [m], ``rotation`` (3, 3) (world),
-            ``limits`` (:class:`TFMLimits`, the paper's literal F_cst) and ``name``.
+            ``limits`` (:class:`TFMLimits` with the paper's literal F_cst and F0) and ``name``.
         robot_mass: robot mass [kg].
-        f_cst_scaling: ``"mass"`` scales F_cst by ``robot_mass / 58 kg`` (default: the paper's
-            values are for the 58 kg HRP-2), ``"literal"`` keeps the paper's values.
+        f_cst_scaling: ``"mass"`` (default) scales F_cst *and* F0 by ``robot_mass / 58 kg``:
+            the paper's values are for the 58 kg HRP-2, and a hand's allowance F0 (its grip)
+            bounds how much weight a grasp carries just as F_cst does (for Talos this gives
+            F0 = 77.8 N, close to the 80 N of the authors' own code); ``"literal"`` keeps the
+            paper's values.
     """
     if f_cst_scaling not in F_CST_SCALINGS:
         raise InvalidInput("f_cst_scaling", f_cst_scaling, f"must be one of {F_CST_SCALINGS}")
     limits = candidate.limits
     if f_cst_scaling == "mass":
-        limits = scale_f_cst(limits, robot_mass)
+        factor = robot_mass / HRP2_MASS
+        limits = replace(limits, f_cst=limits.f_cst * factor, f0=limits.f0 * factor)
     return ContactState(
         limb,
         candidate.position,

@@ -17,7 +17,7 @@ import json
 import math
 import os
 import tempfile
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -64,6 +64,19 @@ class Plan:
     @property
     def brlv_max(self) -> float:
         return max((s.brlv_max for s in self.states), default=float("nan"))
+
+
+def plain(obj: Any) -> Any:
+    """Plain JSON data from mappings, sequences, numpy arrays and scalars (recursively)."""
+    if isinstance(obj, Mapping):
+        return {str(k): plain(v) for k, v in obj.items()}
+    if isinstance(obj, np.ndarray):
+        return obj.tolist()
+    if isinstance(obj, list | tuple):
+        return [plain(v) for v in obj]
+    if isinstance(obj, np.generic):
+        return obj.item()
+    return obj
 
 
 def _floats(a) -> list:
@@ -122,13 +135,13 @@ def plan_to_dict(plan: Plan) -> dict:
         },
         "scene": {
             "name": plan.scene_name,
-            "params": plan.scene_params,
+            "params": plain(plan.scene_params),
             "seed": plan.scene_seed,
             "bodies": [b.to_dict() for b in plan.bodies],
         },
-        "planner": plan.planner,
+        "planner": plain(plan.planner),
         "states": [state_to_dict(r, s) for s in plan.states],
-        "stats": {"states": len(plan.states), **plan.stats},
+        "stats": plain({"states": len(plan.states), **plan.stats}),
     }
 
 
@@ -152,6 +165,9 @@ def save_plan(plan: Plan, path: str | os.PathLike) -> Path:
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
     try:
+        mask = os.umask(0)
+        os.umask(mask)
+        os.chmod(tmp, path.stat().st_mode & 0o777 if path.exists() else 0o666 & ~mask)
         with os.fdopen(fd, "w") as f:
             f.write(text)
             f.flush()

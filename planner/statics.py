@@ -30,6 +30,7 @@ below ``1e-6 m g`` and inequality violation below ``1e-6`` (normalised units).
 from __future__ import annotations
 
 import time
+import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -248,7 +249,9 @@ def _solve(qp: WrenchQP, solver: str) -> tuple[np.ndarray | None, float]:
     t0 = time.perf_counter()
     try:
         problem = _sparse(qp.problem) if solver in _SPARSE_SOLVERS else qp.problem
-        sol = qpsolvers.solve_problem(problem, solver=solver, **opts)
+        with warnings.catch_warnings():  # osqp's pending change of a default, not ours
+            warnings.simplefilter("ignore", PendingDeprecationWarning)
+            sol = qpsolvers.solve_problem(problem, solver=solver, **opts)
         x = sol.x if sol.found else None
     except Exception:  # a backend error is a failed solve; the caller decides what it means
         x = None

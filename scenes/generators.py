@@ -173,7 +173,7 @@ def step_ladder(
     tread_depth: float = 0.14,
     tread_width: float = 0.60,
     tread_thickness: float = 0.03,
-    foot_setback: float = 0.06,
+    foot_setback: float = 0.035,
     foot_y: float = 0.10,
     hand_setback: float = 0.03,
     hand_y: float = 0.20,
@@ -197,7 +197,10 @@ def step_ladder(
     the floor to ``rail_extension`` above the top tread.
 
     Candidates: ``floor/<side>/0`` (start, soles at y = +-0.085), ``step<i>/<side>`` (feet,
-    ``foot_setback`` behind the front edge at y = +-foot_y, z up, x forward),
+    ``foot_setback`` behind the front edge at y = +-foot_y, z up, x forward; at 70 deg the next
+    tread's front edge is only 7.3 cm further forward and 20 cm up, so the shin clears it only
+    with the ball of the foot on the tread and the heel overhanging, as people climb such
+    ladders: the default 3.5 cm puts the 10 cm CoP range of l_x = 5 cm almost wholly on it),
     ``step<i>/<side>_hand`` (hands on the tread top ``hand_setback`` behind the front edge),
     ``rail_<side>/<k>`` (grasps every ``rail_spacing`` of height from ``rail_min_height``,
     contact z perpendicular to the rail toward the robot). Hands use only their own side.

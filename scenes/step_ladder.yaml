@@ -9,7 +9,7 @@ params:
   tread_depth: 0.14
   tread_width: 0.6
   tread_thickness: 0.03
-  foot_setback: 0.06
+  foot_setback: 0.035
   foot_y: 0.1
   hand_setback: 0.03
   hand_y: 0.2
@@ -150,24 +150,24 @@ candidates:
   kind: step
   variant: ''
   limbs: [left_foot]
-  position: [0.5527940468532404, 0.1, 0.2]
+  position: [0.5277940468532405, 0.1, 0.2]
   rotation:
   - [1.0, 0.0, 0.0]
   - [0.0, 1.0, 0.0]
   - [0.0, 0.0, 1.0]
-  half_extents: [0.06, 0.1]
+  half_extents: [0.035, 0.1]
   limits: foot
   body: 1
 - name: step1/right
   kind: step
   variant: ''
   limbs: [right_foot]
-  position: [0.5527940468532404, -0.1, 0.2]
+  position: [0.5277940468532405, -0.1, 0.2]
   rotation:
   - [1.0, 0.0, 0.0]
   - [0.0, 1.0, 0.0]
   - [0.0, 0.0, 1.0]
-  half_extents: [0.06, 0.1]
+  half_extents: [0.035, 0.1]
   limits: foot
   body: 1
 - name: step1/left_hand
@@ -198,24 +198,24 @@ candidates:
   kind: step
   variant: ''
   limbs: [left_foot]
-  position: [0.625588093706481, 0.1, 0.4]
+  position: [0.600588093706481, 0.1, 0.4]
   rotation:
   - [1.0, 0.0, 0.0]
   - [0.0, 1.0, 0.0]
   - [0.0, 0.0, 1.0]
-  half_extents: [0.06, 0.1]
+  half_extents: [0.035, 0.1]
   limits: foot
   body: 2
 - name: step2/right
   kind: step
   variant: ''
   limbs: [right_foot]
-  position: [0.625588093706481, -0.1, 0.4]
+  position: [0.600588093706481, -0.1, 0.4]
   rotation:
   - [1.0, 0.0, 0.0]
   - [0.0, 1.0, 0.0]
   - [0.0, 0.0, 1.0]
-  half_extents: [0.06, 0.1]
+  half_extents: [0.035, 0.1]
   limits: foot
   body: 2
 - name: step2/left_hand
@@ -246,24 +246,24 @@ candidates:
   kind: step
   variant: ''
   limbs: [left_foot]
-  position: [0.6983821405597215, 0.1, 0.6000000000000001]
+  position: [0.6733821405597216, 0.1, 0.6000000000000001]
   rotation:
   - [1.0, 0.0, 0.0]
   - [0.0, 1.0, 0.0]
   - [0.0, 0.0, 1.0]
-  half_extents: [0.06, 0.1]
+  half_extents: [0.035, 0.1]
   limits: foot
   body: 3
 - name: step3/right
   kind: step
   variant: ''
   limbs: [right_foot]
-  position: [0.6983821405597215, -0.1, 0.6000000000000001]
+  position: [0.6733821405597216, -0.1, 0.6000000000000001]
   rotation:
   - [1.0, 0.0, 0.0]
   - [0.0, 1.0, 0.0]
   - [0.0, 0.0, 1.0]
-  half_extents: [0.06, 0.1]
+  half_extents: [0.035, 0.1]
   limits: foot
   body: 3
 - name: step3/left_hand
@@ -294,24 +294,24 @@ candidates:
   kind: step
   variant: ''
   limbs: [left_foot]
-  position: [0.7711761874129621, 0.1, 0.8]
+  position: [0.7461761874129621, 0.1, 0.8]
   rotation:
   - [1.0, 0.0, 0.0]
   - [0.0, 1.0, 0.0]
   - [0.0, 0.0, 1.0]
-  half_extents: [0.06, 0.1]
+  half_extents: [0.035, 0.1]
   limits: foot
   body: 4
 - name: step4/right
   kind: step
   variant: ''
   limbs: [right_foot]
-  position: [0.7711761874129621, -0.1, 0.8]
+  position: [0.7461761874129621, -0.1, 0.8]
   rotation:
   - [1.0, 0.0, 0.0]
   - [0.0, 1.0, 0.0]
   - [0.0, 0.0, 1.0]
-  half_extents: [0.06, 0.1]
+  half_extents: [0.035, 0.1]
   limits: foot
   body: 4
 - name: step4/left_hand
@@ -342,24 +342,24 @@ candidates:
   kind: step
   variant: ''
   limbs: [left_foot]
-  position: [0.8439702342662025, 0.1, 1.0]
+  position: [0.8189702342662025, 0.1, 1.0]
   rotation:
   - [1.0, 0.0, 0.0]
   - [0.0, 1.0, 0.0]
   - [0.0, 0.0, 1.0]
-  half_extents: [0.06, 0.1]
+  half_extents: [0.035, 0.1]
   limits: foot
   body: 5
 - name: step5/right
   kind: step
   variant: ''
   limbs: [right_foot]
-  position: [0.8439702342662025, -0.1, 1.0]
+  position: [0.8189702342662025, -0.1, 1.0]
   rotation:
   - [1.0, 0.0, 0.0]
   - [0.0, 1.0, 0.0]
   - [0.0, 0.0, 1.0]
-  half_extents: [0.06, 0.1]
+  half_extents: [0.035, 0.1]
   limits: foot
   body: 5
 - name: step5/left_hand
@@ -390,24 +390,24 @@ candidates:
   kind: step
   variant: ''
   limbs: [left_foot]
-  position: [0.916764281119443, 0.1, 1.2]
+  position: [0.891764281119443, 0.1, 1.2]
   rotation:
   - [1.0, 0.0, 0.0]
   - [0.0, 1.0, 0.0]
   - [0.0, 0.0, 1.0]
-  half_extents: [0.06, 0.1]
+  half_extents: [0.035, 0.1]
   limits: foot
   body: 6
 - name: step6/right
   kind: step
   variant: ''
   limbs: [right_foot]
-  position: [0.916764281119443, -0.1, 1.2]
+  position: [0.891764281119443, -0.1, 1.2]
   rotation:
   - [1.0, 0.0, 0.0]
   - [0.0, 1.0, 0.0]
   - [0.0, 0.0, 1.0]
-  half_extents: [0.06, 0.1]
+  half_extents: [0.035, 0.1]
   limits: foot
   body: 6
 - name: step6/left_hand

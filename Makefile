@@ -1,0 +1,38 @@
+# One-command set-up: every target creates .venv at the repository root if needed.
+PY ?= $(shell command -v python3.11 || command -v python3)
+VENV := .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed-dev
+
+.PHONY: setup demo test lint format bench scene-pictures clean
+
+$(STAMP): pyproject.toml
+	$(PY) -m venv $(VENV)
+	$(BIN)/pip install -q --upgrade pip
+	$(BIN)/pip install -q -e ".[dev]"
+	touch $(STAMP)
+
+setup: $(STAMP)
+
+## main job: optimise the step-ladder balance key pose; writes out/balance/*
+demo: $(STAMP)
+	$(BIN)/brlv-balance --out out/balance
+
+## the test suite
+test: $(STAMP)
+	$(BIN)/pytest -q
+
+lint: $(STAMP)
+	$(BIN)/ruff check .
+	$(BIN)/ruff format --check .
+
+format: $(STAMP)
+	$(BIN)/ruff check --fix .
+	$(BIN)/ruff format .
+
+## speed benchmarks (print tables)
+bench: $(STAMP)
+	$(BIN)/python bench/bench_optimizer.py
+
+clean:
+	rm -rf $(VENV) out .pytest_cache .ruff_cache *.egg-info

@@ -1,0 +1,210 @@
+"""Command-line entry points.
+
+``brlv-balance``: the paper's ladder-balance experiment (Section III-A-4, Fig. 3-4). Talos holds
+the step ladder with both hands and the right foot, starting from a posture whose CoM is far
+behind the support foot; the robot-state optimizer moves the CoM until the state is feasible
+and the BRLV stops decreasing. Prints the per-iteration table and writes, into ``--out``:
+``plan.json`` (format ``brlv-plan/1``), ``history.json``, ``brlv_history.png`` (Fig. 3) and
+``initial_pose.png`` / ``final_pose.png`` (Fig. 4).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+
+from planner.contact import F_CST_SCALINGS, ContactState, contact_from_candidate
+from planner.exceptions import PlannerError
+from planner.ik import solve_ik
+from planner.optimizer import OptimizerConfig, OptimizerResult, optimize_robot_state
+from planner.plan_io import Plan, save_plan
+from planner.robot import available_robots, load_robot
+
+
+def balance_problem(
+    robot_name="talos", torque_scale=None, f_cst_scaling="mass", back=0.18, scene_name="step_ladder"
+):
+    """Robot, contacts, bodies, start configuration and start CoM of the balance experiment.
+
+    The start posture holds the balance stance (both hands on the rails, right foot on the
+    first tread) with the CoM ``back`` [m] behind the support foot (toward -x, hanging on the
+    arms). It is found as a sequencer would: the IK first puts both feet on the first tread
+    without the scene bodies (a seed away from local minima), then with them, then lifts the
+    left foot clear of the tread and releases it.
+    """
+    from scenes import make_scene
+
+    scene = make_scene(scene_name)
+    ts = torque_scale if torque_scale is not None else scene.planner["torque_scale"]
+    robot = load_robot(robot_name, torque_scale=ts)
+    stance = scene.stance("balance")
+    contacts = [
+        contact_from_candidate(limb, cand, robot.mass, f_cst_scaling)
+        for limb, cand in stance.items()
+    ]
+    foot = next(c for c in contacts if c.limb == "right_foot")
+    data = robot.model.createData()
+    com0 = pin.centerOfMass(robot.model, data, np.array(robot.q_reference))
+    c_far = np.array([foot.position[0] - back, 0.0, foot.position[2] + com0[2]])
+    left = contact_from_candidate("left_foot", scene.candidate("step1/left"), robot.mass)
+    lifted = ContactState(
+        "left_foot", left.position + [-0.04, 0.0, 0.04], left.rotation, left.limits
+    )
+    q = np.array(robot.q_reference)
+    q[0] += foot.position[0] - back
+    q[2] += foot.position[2]
+    steps = [
+        (contacts + [left], (), True),
+        (contacts + [left], scene.bodies, True),
+        (contacts + [lifted], scene.bodies, False),
+        (contacts, scene.bodies, True),
+    ]
+    for cs, bodies, required in steps:  # the lift only needs to move the foot clear
+        ik = solve_ik(robot, cs, c_far, q, bodies, max_iterations=300)
+        if required and not ik.converged:
+            raise PlannerError(f"no start posture for the balance stance: {ik.message}")
+        q = np.array(ik.q)
+    return scene, robot, contacts, q, c_far
+
+
+def print_history(result: OptimizerResult, file=sys.stdout) -> None:
+    """Per-iteration table: BRLV norm, max |BRLV|, elements above 1, feasibility, CoM."""
+    from rich.console import Console
+    from rich.table import Table
+
+    t = Table(title="robot-state optimizer (Algorithm 1)")
+    for col in (
+        "iter",
+        "BRLV norm",
+        "max|BRLV|",
+        "> 1.0",
+        "feasible",
+        "CoM x [m]",
+        "CoM y [m]",
+        "IK iters",
+    ):
+        t.add_column(col, justify="right")
+    for h in result.history:
+        t.add_row(
+            str(h.iteration),
+            f"{h.brlv_norm:.3f}",
+            f"{h.brlv_max:.3f}",
+            str(len(h.above_one)),
+            "yes" if h.feasible else "no",
+            f"{h.com[0]:.3f}",
+            f"{h.com[1]:.3f}",
+            str(h.ik_iterations),
+        )
+    Console(file=file, width=110).print(t)
+
+
+def _history_json(result: OptimizerResult) -> dict:
+    return {
+        "feasible": result.feasible,
+        "converged": result.converged,
+        "reason": result.reason,
+        "best_iteration": result.best_iteration,
+        "iterations": [
+            {
+                "iteration": h.iteration,
+                "com_target": h.com_target.tolist(),
+                "com": h.com.tolist(),
+                "brlv_norm": None if np.isnan(h.brlv_norm) else h.brlv_norm,
+                "brlv_max": None if np.isnan(h.brlv_max) else h.brlv_max,
+                "above_one": [list(a) for a in h.above_one],
+                "feasible": h.feasible,
+                "ik_iterations": h.ik_iterations,
+            }
+            for h in result.history
+        ],
+    }
+
+
+def balance_main(argv=None) -> int:
+    """Entry point of ``brlv-balance``."""
+    ap = argparse.ArgumentParser(prog="brlv-balance", description=__doc__.split("\n\n")[1])
+    ap.add_argument("--robot", default="talos", choices=available_robots())
+    ap.add_argument("--solver", default="daqp", help="QP solver (daqp, quadprog, osqp, ...)")
+    ap.add_argument(
+        "--torque-scale",
+        type=float,
+        default=None,
+        help="tau_max = URDF effort x this (default: the scene's, 0.4)",
+    )
+    ap.add_argument(
+        "--f-cst",
+        choices=F_CST_SCALINGS,
+        default="mass",
+        help="F_cst of the BRLV normaliser: scaled by mass/58 kg, or the paper's",
+    )
+    ap.add_argument("--max-iterations", type=int, default=150)
+    ap.add_argument("--out", type=Path, default=Path("out/balance"))
+    ap.add_argument("--no-pictures", action="store_true", help="skip the PyBullet renders")
+    args = ap.parse_args(argv)
+    try:
+        scene, robot, contacts, q0, c0 = balance_problem(args.robot, args.torque_scale, args.f_cst)
+        cfg = OptimizerConfig(
+            solver=args.solver,
+            gamma=scene.planner.get("gamma", 1.0),
+            max_iterations=args.max_iterations,
+        )
+        result = optimize_robot_state(robot, contacts, q0, scene.bodies, com_init=c0, config=cfg)
+    except PlannerError as e:
+        print(f"brlv-balance: error: {e}", file=sys.stderr)
+        return 2
+    print_history(result)
+    print(
+        f"stopped: {result.reason}; feasible: {result.feasible}; best iteration "
+        f"{result.best_iteration}; {result.iterations} iterations in "
+        f"{result.time_total * 1e3:.1f} ms (IK {result.time_ik * 1e3:.1f} ms, QP "
+        f"{result.time_qp * 1e3:.1f} ms)"
+    )
+    out = args.out
+    out.mkdir(parents=True, exist_ok=True)
+    from planner.report import plot_history
+
+    plot_history(result, out / "brlv_history.png")
+    (out / "history.json").write_text(json.dumps(_history_json(result), indent=1))
+    if result.state is not None:
+        plan = Plan(
+            robot=robot,
+            states=(result.state,),
+            scene_name=scene.name,
+            scene_params=scene.params,
+            scene_seed=scene.seed,
+            bodies=scene.bodies,
+            planner={
+                "solver": cfg.solver,
+                "gamma": cfg.gamma,
+                "f_cst": args.f_cst,
+                "max_iterations": cfg.max_iterations,
+            },
+            stats={
+                "backtracks": 0,
+                "optimizer_calls": 1,
+                "optimizer_iterations": result.iterations,
+                "plan_time_s": result.time_total,
+            },
+        )
+        save_plan(plan, out / "plan.json")
+    if not args.no_pictures:
+        from planner.pybullet_world import Camera, PyBulletWorld, save_png
+
+        cam = Camera(target=tuple(c0 + [0.15, 0.0, -0.25]), distance=2.3, yaw=-50, pitch=-12)
+        with PyBulletWorld(robot, scene.bodies) as world:
+            world.set_configuration(q0)
+            save_png(out / "initial_pose.png", world.render(480, 360, cam))
+            if result.state is not None:
+                world.set_configuration(result.state.q)
+                save_png(out / "final_pose.png", world.render(480, 360, cam))
+    print(f"wrote {out}/")
+    return 0 if result.feasible else 1
+
+
+if __name__ == "__main__":  # pragma: no cover
+    raise SystemExit(balance_main())

@@ -1,0 +1,393 @@
+"""Whole-body inverse kinematics with contact, CoM, posture and collision tasks.
+
+Each iteration solves a QP on the tangent step ``dq`` (Pinocchio velocity coordinates, shape
+(nv,): free-flyer twist in the base's LOCAL frame, then the actuated joints [rad])::
+
+    min  sum_k |W_k (A_k dq - e_k)|^2 + w_p |dq_a - (q_ref - q)_a|^2 + lambda |dq|^2
+    s.t. lower - q <= dq_a <= upper - q          (joint position limits)
+         |dq_i| <= trust region                  (per coordinate)
+         G dq <= h                               (linearised collision clearances)
+         dq_locked = 0                           (locked joints are not variables)
+
+with the tasks
+
+* contact ``k``: ``e_k = log6(oMf^-1 oMt)`` the 6-D error [m, rad] from the limb's contact
+  frame ``f`` to its target ``t`` in the contact frame (LOCAL), and
+  ``A_k = Jlog6(fMt^-1) J_f`` with ``J_f`` the LOCAL frame Jacobian, so that ``A_k dq = e_k``
+  is the Gauss-Newton step of the log error; weights ``(1, 1, 1) * position_weight`` and
+  ``(1, 1, 1) * rotation_weight``;
+* centre of mass: ``e = w * (c_target - c)`` [m], world frame, ``A = w * J_com``, where ``w``
+  selects the weighted axes (``com_weights``, default x and y only);
+* posture: a small pull of the actuated joints toward ``robot.q_reference`` (keeps the
+  redundancy away from degenerate straight limbs);
+
+then ``q <- integrate(q, dq)``. The environment constraints leave out the distal spheres of a
+limb in contact against the bodies its target lies on (see :mod:`planner.collision`).
+"""
+
+from __future__ import annotations
+
+from collections import OrderedDict
+from collections.abc import Sequence
+from dataclasses import dataclass
+from types import MappingProxyType
+
+import numpy as np
+import pinocchio as pin
+import qpsolvers
+
+from planner.collision import CollisionChecker
+from planner.contact import ContactState
+from planner.exceptions import IKNotConverged, InvalidInput, SolverNotFound, UnreachableContact
+from planner.robot import Robot
+
+#: QP solvers this module is tested with.
+SOLVERS = ("daqp", "quadprog")
+
+
+@dataclass(frozen=True)
+class IKResult:
+    """Outcome of :func:`solve_ik`.
+
+    Attributes:
+        q: final configuration (nq,), read-only (free-flyer position [m] and quaternion, then
+            actuated joint positions [rad]).
+        converged: every contact within the position and rotation tolerances, the CoM within
+            its tolerance and the sphere clearance above ``-clearance_tol``.
+        iterations: QP iterations performed.
+        contact_errors: ``{limb: (position error [m], rotation error [rad])}``: distance
+            between the contact frame origin and its target (world) and angle of the relative
+            rotation.
+        com_error: norm of the weighted CoM error [m] (world, weighted axes only).
+        min_clearance: smallest sphere clearance [m] to the bodies and to the robot itself
+            (``inf`` when nothing is checked), contacting limbs' distal spheres excluded
+            against the bodies they stand on.
+        message: what happened.
+    """
+
+    q: np.ndarray
+    converged: bool
+    iterations: int
+    contact_errors: MappingProxyType
+    com_error: float
+    min_clearance: float
+    message: str
+
+    def __repr__(self) -> str:
+        worst = max((e[0] for e in self.contact_errors.values()), default=0.0)
+        return (
+            f"IKResult(converged={self.converged}, iterations={self.iterations}, "
+            f"max contact error={worst:.2e} m, com_error={self.com_error:.2e} m, "
+            f"min_clearance={self.min_clearance:.3f} m)"
+        )
+
+
+_CHECKERS: OrderedDict = OrderedDict()
+
+
+def collision_checker(robot: Robot, bodies: Sequence = ()) -> CollisionChecker:
+    """A :class:`CollisionChecker` for ``robot`` and ``bodies``, reused across calls.
+
+    Checkers are kept for the last few distinct ``(robot, bodies)`` (by identity).
+    """
+    key = (id(robot), tuple(id(b) for b in bodies))
+    hit = _CHECKERS.get(key)
+    if (
+        hit is not None
+        and hit.robot is robot
+        and all(a is b for a, b in zip(hit.bodies, bodies, strict=True))
+    ):
+        _CHECKERS.move_to_end(key)
+        return hit
+    checker = CollisionChecker(robot, bodies)
+    _CHECKERS[key] = checker
+    while len(_CHECKERS) > 8:
+        _CHECKERS.popitem(last=False)
+    return checker
+
+
+def _check_inputs(robot, contacts, com_target, com_weights, solver):
+    limbs = []
+    for i, c in enumerate(contacts):
+        if not isinstance(c, ContactState):
+            raise InvalidInput(f"contacts[{i}]", c, "must be a ContactState")
+        robot.limb(c.limb)  # LimbNotFound lists the valid names
+        if c.limb in limbs:
+            raise InvalidInput(f"contacts[{i}].limb", c.limb, "each limb may appear once")
+        limbs.append(c.limb)
+        for name, arr in (("position", c.position), ("rotation", c.rotation)):
+            if not np.all(np.isfinite(arr)):
+                raise InvalidInput(f"contacts[{i}].{name}", arr.tolist(), "must be finite")
+    w = np.asarray(com_weights, dtype=float)
+    if w.shape != (3,) or not np.all(np.isfinite(w)) or np.any(w < 0):
+        raise InvalidInput("com_weights", com_weights, "expected 3 finite non-negative weights")
+    target = None
+    if com_target is not None:
+        target = np.asarray(com_target, dtype=float)
+        if target.shape != (3,):
+            raise InvalidInput("com_target", com_target, "expected shape (3,)")
+        if not np.all(np.isfinite(target[w > 0])):
+            raise InvalidInput("com_target", target.tolist(), "must be finite (no NaN or inf)")
+        target = np.where(w > 0, target, 0.0)
+    if solver not in SOLVERS or solver not in qpsolvers.available_solvers:
+        raise SolverNotFound(solver, [s for s in SOLVERS if s in qpsolvers.available_solvers])
+    return w, target
+
+
+def _check_reach(robot, contacts, q, reach_margin, d):
+    m = robot.model
+    pin.forwardKinematics(m, d, q)
+    for c in contacts:
+        limb = robot.limb(c.limb)
+        root = d.oMi[m.getJointId(limb.own_joints[0])].translation
+        dist = float(np.linalg.norm(c.position - root))
+        margin = 0.1 * limb.length if reach_margin is None else reach_margin
+        if dist > limb.length + margin:
+            raise UnreachableContact(
+                f"contact target of {c.limb} is {dist:.3f} m from {limb.own_joints[0]}, beyond "
+                f"the limb's reach {limb.length:.3f} m + margin {margin:.3f} m",
+                q=q.copy(),
+                errors={c.limb: dist},
+                iterations=0,
+            )
+
+
+def _touched_bodies(checker, contacts, touch_distance):
+    """``{limb: indices of the bodies within touch_distance [m] of its contact point}``."""
+    out = {}
+    for c in contacts:
+        near = [
+            i
+            for i, b in enumerate(checker.bodies)
+            if float(b.signed_distance(c.position[None])[0][0]) <= touch_distance
+        ]
+        if near:
+            out[c.limb] = near
+    return out
+
+
+def _solve_step(P, g, G, h, lb, ub, solver):
+    """QP step, checked; on failure a retry with non-negative ``h``, then damped least squares.
+
+    Returns:
+        dq (n,), and which method produced it ("qp", "qp-relaxed" or "dls").
+    """
+    for tag, hh in (("qp", h), ("qp-relaxed", np.maximum(h, 0.0))):
+        if tag == "qp-relaxed" and not np.any(h < 0):
+            break
+        try:
+            x = qpsolvers.solve_qp(
+                P, g, G if len(hh) else None, hh if len(hh) else None, lb=lb, ub=ub, solver=solver
+            )
+        except Exception:
+            x = None
+        if x is None or not np.all(np.isfinite(x)):
+            continue
+        tol = 1e-6
+        if np.any(x < lb - tol) or np.any(x > ub + tol):
+            continue
+        if len(hh) and np.any(G @ x > hh + tol * (1 + np.abs(hh))):
+            continue
+        return np.clip(x, lb, ub), tag
+    x = np.linalg.solve(P, -g)
+    return np.clip(x, lb, ub), "dls"
+
+
+def solve_ik(
+    robot: Robot,
+    contacts: Sequence[ContactState],
+    com_target: np.ndarray | None,
+    q_init: np.ndarray,
+    bodies: Sequence = (),
+    *,
+    com_weights: Sequence[float] = (1.0, 1.0, 0.0),
+    solver: str = "daqp",
+    max_iterations: int = 100,
+    position_tol: float = 1e-4,
+    rotation_tol: float = 1e-3,
+    com_tol: float = 1e-3,
+    clearance_tol: float = 1e-3,
+    position_weight: float = 10.0,
+    rotation_weight: float = 3.0,
+    com_weight: float = 1.0,
+    posture_weight: float = 1e-5,
+    damping: float = 1e-6,
+    trust_region: float = 0.2,
+    margin: float = 0.005,
+    activation: float = 0.05,
+    collision_gain: float = 0.8,
+    self_collision: bool = True,
+    touch_distance: float = 0.01,
+    reach_margin: float | None = None,
+    stall_iterations: int = 8,
+    raise_on_failure: bool = False,
+) -> IKResult:
+    """Find a configuration putting each contact frame on its target and the CoM on target.
+
+    Args:
+        robot: the robot profile.
+        contacts: contact targets; the limb's contact frame must coincide with each
+            ``(position [m], rotation)``, world frame.
+        com_target: CoM target [m], world frame, shape (3,) (axes with zero weight are
+            ignored), or ``None`` for no CoM task.
+        q_init: starting configuration (nq,); actuated joints are clipped into their limits.
+        bodies: environment bodies to keep clear of (world frame).
+        com_weights: per world axis weight of the CoM task [-]; ``(1, 1, 0)``: horizontal.
+        solver: QP solver name (``"daqp"`` or ``"quadprog"``).
+        max_iterations: iteration cap.
+        position_tol: contact position tolerance [m].
+        rotation_tol: contact rotation tolerance [rad].
+        com_tol: tolerance on the weighted CoM error [m].
+        clearance_tol: smallest accepted sphere clearance is ``-clearance_tol`` [m].
+        position_weight: weight of contact position errors [1/m].
+        rotation_weight: weight of contact rotation errors [1/rad].
+        com_weight: weight of the CoM task [1/m].
+        posture_weight: weight of the pull toward ``robot.q_reference`` [1/rad].
+        damping: Tikhonov damping of the step [-].
+        trust_region: bound on each coordinate of ``dq`` per iteration [rad or m].
+        margin: clearance kept to the environment by the constraints [m].
+        activation: pairs enter the QP when their clearance is below this [m].
+        collision_gain: fraction of the clearance one step may use, in (0, 1].
+        self_collision: also keep the robot clear of itself.
+        touch_distance: a contact's distal spheres are not checked against the bodies
+            within this distance [m] of its target point.
+        reach_margin: a target farther than ``limb.length + reach_margin`` [m] from the
+            limb's first joint (at ``q_init``) is unreachable; default 10% of the length.
+        stall_iterations: stop when the largest normalised error has not improved by 1% in
+            this many iterations.
+        raise_on_failure: raise ``IKNotConverged`` instead of returning ``converged=False``.
+
+    Raises:
+        InvalidInput: a malformed argument (NaN target, wrong shape), naming the field.
+        LimbNotFound: a contact names an unknown limb.
+        SolverNotFound: ``solver`` is not supported or not installed.
+        UnreachableContact: a target lies beyond its limb's reach (raised before iterating).
+        IKNotConverged: with ``raise_on_failure``, keeping the last ``q`` and errors.
+    """
+    contacts = tuple(contacts)
+    w_com, target = _check_inputs(robot, contacts, com_target, com_weights, solver)
+    m = robot.model
+    q = robot.check_configuration(q_init, "q_init").copy()
+    q[7:] = np.clip(q[7:], m.lowerPositionLimit[7:], m.upperPositionLimit[7:])
+    checker = collision_checker(robot, bodies)
+    d = checker.work_data
+    _check_reach(robot, contacts, q, reach_margin, d)
+    ignore = _touched_bodies(checker, contacts, touch_distance)
+    check_collisions = bool(checker.bodies) or self_collision
+    nv = m.nv
+    free = np.concatenate([np.arange(6), 6 + np.flatnonzero(~robot.locked)])
+    fa = free[6:]  # free actuated velocity indices
+    lower, upper = m.lowerPositionLimit[fa + 1], m.upperPositionLimit[fa + 1]
+    targets = [pin.SE3(c.rotation, c.position) for c in contacts]
+    fids = [robot.limb(c.limb).frame_id for c in contacts]
+    weights = np.tile(np.r_[[position_weight] * 3, [rotation_weight] * 3], len(contacts))
+    has_com = target is not None and np.any(w_com > 0)
+    rows = 6 * len(contacts) + (3 if has_com else 0)
+    A = np.zeros((rows, nv))
+    b = np.zeros(rows)
+    reg = np.full(len(free), damping)
+    reg[6:] += posture_weight
+    q_ref = robot.q_reference
+    lb, ub = np.empty(len(free)), np.empty(len(free))
+
+    best, since_best, message = np.inf, 0, ""
+    pos_err = np.zeros(len(contacts))
+    rot_err = np.zeros(len(contacts))
+    com_err, clearance, it = 0.0, np.inf, 0
+    converged = False
+    methods = set()
+    for it in range(max_iterations + 1):
+        pin.computeJointJacobians(m, d, q)
+        for k, (fid, oMt) in enumerate(zip(fids, targets, strict=True)):
+            oMf = pin.updateFramePlacement(m, d, fid)
+            fMt = oMf.actInv(oMt)
+            e = pin.log6(fMt).vector
+            pos_err[k] = np.linalg.norm(oMt.translation - oMf.translation)
+            rot_err[k] = np.linalg.norm(e[3:])
+            J = pin.getFrameJacobian(m, d, fid, pin.LOCAL)
+            A[6 * k : 6 * k + 6] = pin.Jlog6(fMt.inverse()) @ J
+            b[6 * k : 6 * k + 6] = e
+        if has_com:
+            Jc = pin.jacobianCenterOfMass(m, d, False)
+            ec = w_com * (target - d.com[0])
+            com_err = float(np.linalg.norm(ec))
+            A[-3:] = w_com[:, None] * Jc
+            b[-3:] = ec
+        if check_collisions:
+            G, h, active = checker.linear_constraints(
+                d, activation, margin, ignore, self_collision, 0.0, collision_gain, True
+            )
+            G = G[:, free]
+            clearance = float(active.min()) if len(active) else np.inf
+        else:
+            G, h = np.zeros((0, len(free))), np.zeros(0)
+        score = max(
+            float(np.max(pos_err / position_tol, initial=0.0)),
+            float(np.max(rot_err / rotation_tol, initial=0.0)),
+            com_err / com_tol if has_com else 0.0,
+        )
+        if score <= 1.0 and clearance >= -clearance_tol:
+            converged = True
+            message = f"converged in {it} iterations"
+            break
+        if score < 0.99 * best:
+            best, since_best = score, 0
+        else:
+            since_best += 1
+            if since_best >= stall_iterations:
+                message = f"stalled after {it} iterations (no progress in {stall_iterations})"
+                break
+        if it == max_iterations:
+            message = f"iteration cap {max_iterations} reached"
+            break
+        # QP on the free coordinates
+        Wa = A[:, free] * np.concatenate([weights, [com_weight] * (rows - len(weights))])[:, None]
+        wb = b * np.concatenate([weights, [com_weight] * (rows - len(weights))])
+        P = Wa.T @ Wa
+        P[np.diag_indices_from(P)] += reg
+        g = -Wa.T @ wb
+        g[6:] -= posture_weight * pin.difference(m, q, q_ref)[fa]
+        lb[:] = -trust_region
+        ub[:] = trust_region
+        qa = q[fa + 1]
+        lb[6:] = np.maximum(lb[6:], lower - qa)
+        ub[6:] = np.minimum(ub[6:], upper - qa)
+        x, method = _solve_step(P, g, G, h, lb, ub, solver)
+        methods.add(method)
+        dq = np.zeros(nv)
+        dq[free] = x
+        q = pin.integrate(m, q, dq)
+        q[7:] = np.clip(q[7:], m.lowerPositionLimit[7:], m.upperPositionLimit[7:])
+        if np.max(np.abs(x)) < 1e-10:
+            message = f"stalled after {it + 1} iterations (zero step)"
+            it += 1
+            break
+
+    errors = {c.limb: (float(pos_err[k]), float(rot_err[k])) for k, c in enumerate(contacts)}
+    if converged or not check_collisions:
+        min_clear = clearance  # computed at this very q by the last linearisation
+    else:
+        min_clear = checker.min_clearance(q, ignore, self_collision, activation).value
+    if converged and min_clear < -clearance_tol:
+        converged = False
+        message = f"contacts reached but clearance {min_clear:.4f} m < -{clearance_tol} m"
+    if methods - {"qp"}:
+        message += f" (steps: {', '.join(sorted(methods))})"
+    q.setflags(write=False)
+    result = IKResult(
+        q=q,
+        converged=converged,
+        iterations=it,
+        contact_errors=MappingProxyType(errors),
+        com_error=com_err,
+        min_clearance=float(min_clear),
+        message=message,
+    )
+    if not converged and raise_on_failure:
+        all_errors = {f"{k}.position": v[0] for k, v in errors.items()}
+        all_errors |= {f"{k}.rotation": v[1] for k, v in errors.items()}
+        all_errors |= {"com": com_err, "clearance": float(min_clear)}
+        raise IKNotConverged(
+            f"IK did not converge: {message}", q=q, errors=all_errors, iterations=it
+        )
+    return result

@@ -1,0 +1,405 @@
+"""The robot-state optimizer (paper, Algorithm 1, Section III-A).
+
+Repeat until the loop limit, or until the state is feasible and the CoM update has converged:
+
+1. ``inverse_kinematics(c, x_i, R_i)``: a configuration that puts the contact frames on their
+   targets with the centre of mass horizontally at ``c`` (:func:`planner.ik.solve_ik`);
+2. ``optimize_brlv``: wrenches minimising the BRLV norm at that configuration
+   (:func:`planner.statics.optimize_brlv`);
+3. ``calc_cog_to_reduce_brlv``: a horizontal CoM step from the BRLV (Eq. 6-7,
+   :func:`com_step`).
+
+The best feasible state (smallest ``max |BRLV|``) is returned; when no iteration is feasible
+the result says so and holds the least-loaded state seen. The history keeps, per iteration,
+the BRLV norm, ``max |BRLV|`` and the elements above 1.0 (the paper's Fig. 3).
+
+Deliberate additions to the paper, each documented at its place: Eq. 6 takes moment arms
+about the current CoM (so the step does not depend on the world origin); the step is clipped
+to ``max_step`` (13 mm, as in the authors' code) and accepted only if it lowers a merit (a
+backtracking line search, with a finite-difference direction as fallback when Eq. 6-7 does not
+descend); if the stance cannot be held at all (the CoM outside the support), the CoM is
+stepped toward the contacts' centroid. The wrench QP bounds every BRLV element by 1
+(:mod:`planner.statics`), so that feasibility is found whenever it exists at a posture.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+import pinocchio as pin
+
+from planner.contact import ContactState
+from planner.exceptions import InfeasibleStance, InvalidInput
+from planner.geometry import Body
+from planner.ik import solve_ik
+from planner.robot import Robot
+from planner.state import RobotState
+from planner.statics import WrenchSolution, check_solver, optimize_brlv
+
+
+@dataclass(frozen=True)
+class OptimizerConfig:
+    """Parameters of Algorithm 1.
+
+    Attributes:
+        solver: QP solver for the wrench QP (named explicitly).
+        gamma: gain of the torque term in Eq. 7 [-] (paper: 1.0).
+        com_gain: length scale turning the Eq. 6 sum of normalised loads into a CoM step [m].
+        max_step: largest CoM step per iteration [m] (authors: 13 mm).
+        max_iterations: loop limit (authors: 150 standalone, 20 inside the sequencer).
+        min_step: CoM step below which the update has converged [m].
+        patience: stop once feasible and the merit has not fallen by a fraction
+            ``min_improvement`` for this many iterations.
+        min_improvement: see ``patience`` [-].
+        torque_weight: weight of normalised torques in the QP objective [-].
+        ik_max_iterations: iteration cap of each IK call.
+        ik_solver: QP solver of the IK steps.
+        max_halvings: line search: times a rejected CoM step is halved before giving up.
+        violation_penalty: weight of BRLV elements above 1 in the line-search merit.
+        fd_fallback: when the Eq. 6-7 step does not lower the merit, line-search along a
+            finite-difference gradient of the merit in the CoM's (x, y) instead.
+        fd_step: finite-difference step [m].
+    """
+
+    solver: str = "daqp"
+    gamma: float = 1.0
+    com_gain: float = 0.02
+    max_step: float = 0.013
+    max_iterations: int = 150
+    min_step: float = 2e-4
+    patience: int = 3
+    min_improvement: float = 1e-3
+    torque_weight: float = 1.0
+    ik_max_iterations: int = 100
+    max_halvings: int = 3
+    fd_fallback: bool = True
+    fd_step: float = 0.005
+    violation_penalty: float = 1.0e4
+    ik_solver: str = "daqp"
+
+    def __post_init__(self):
+        check_solver(self.solver)
+        for name in ("gamma", "com_gain", "max_step", "min_step", "min_improvement"):
+            v = getattr(self, name)
+            if not np.isfinite(v) or v < 0:
+                raise InvalidInput(name, v, "must be finite and non-negative")
+        if self.max_iterations < 1:
+            raise InvalidInput("max_iterations", self.max_iterations, "must be >= 1")
+
+
+@dataclass(frozen=True)
+class IterationRecord:
+    """One iteration of Algorithm 1.
+
+    Attributes:
+        iteration: index (0 = the starting CoM target).
+        com_target: CoM target given to the IK [m], world.
+        com: CoM reached by the IK [m], world.
+        ik_converged: contacts reached within tolerance.
+        ik_iterations: IK iterations spent.
+        brlv_norm: BRLV norm [-] (``nan`` if no equilibrium exists).
+        brlv_max: ``max |BRLV|`` [-] (``nan`` if no equilibrium exists).
+        above_one: BRLV elements above 1.0 as ``(limb, component, value)``.
+        feasible: this iteration's state is feasible.
+        step: CoM step taken after it [m], world.
+    """
+
+    iteration: int
+    com_target: np.ndarray
+    com: np.ndarray
+    ik_converged: bool
+    ik_iterations: int
+    brlv_norm: float
+    brlv_max: float
+    above_one: tuple[tuple[str, str, float], ...]
+    feasible: bool
+    step: np.ndarray
+
+
+@dataclass(frozen=True)
+class OptimizerResult:
+    """Outcome of :func:`optimize_robot_state`.
+
+    Attributes:
+        state: the returned robot state (best feasible, else least loaded), or ``None`` when
+            no iteration had a static equilibrium.
+        feasible: ``state`` is feasible.
+        converged: the loop stopped on convergence rather than on the limit or a failure.
+        reason: why the loop stopped.
+        history: per-iteration records.
+        best_iteration: index of ``state`` in ``history``.
+        time_ik: total IK time [s]; time_qp: total QP time [s]; time_total: wall time [s].
+        solution: the wrench solution of ``state``.
+        evaluations: CoM targets evaluated (IK + QP), line-search trials included.
+    """
+
+    state: RobotState | None
+    feasible: bool
+    converged: bool
+    reason: str
+    history: tuple[IterationRecord, ...]
+    best_iteration: int
+    time_ik: float
+    time_qp: float
+    time_total: float
+    solution: WrenchSolution | None = field(default=None, repr=False)
+    evaluations: int = 0
+
+    @property
+    def iterations(self) -> int:
+        return len(self.history)
+
+    @property
+    def first_feasible_iteration(self) -> int | None:
+        return next((h.iteration for h in self.history if h.feasible), None)
+
+
+def com_step(
+    robot: Robot,
+    solution: WrenchSolution,
+    com: np.ndarray,
+    gamma: float = 1.0,
+    gain: float = 0.02,
+) -> np.ndarray:
+    """``calc_cog_to_reduce_brlv``: horizontal CoM step from the BRLV (Eq. 6-7) [m], world.
+
+    Eq. 7 maps each contact's BRLV to a wrench ``F_BRLV_i = gamma (J_i^T)^+ tau_i + [f_i; n_i]``
+    (normalised, contact frame; ``J_i`` is the contact Jacobian restricted to the limb's chain
+    joints, ``^+`` the pseudo-inverse), rotated to the world. (Under ``tau = g - J^T F`` the
+    torque term's sign is debatable; the paper's sign, kept here, measured better on the ladder
+    balance: feasible at iteration 2 instead of 6.) Eq. 6 (``c`` isolated in Eq. 1) turns
+    ``delta f = -F_BRLV`` into a CoM change,
+    with moment arms ``r_i = x_i - c`` about the current CoM, scaled by ``gain`` [m].
+    """
+    delta = np.zeros(3)
+    qp = solution.qp
+    for i, c in enumerate(qp.contacts):
+        load = solution.brlv.limbs[c.limb]
+        limb = robot.limb(c.limb)
+        J = qp.jacobians[i][:, 6 + limb.tau_indices]  # (6, n) chain columns, LOCAL
+        f_tau = gamma * np.linalg.pinv(J.T, rcond=1e-6) @ load.tau
+        f_brlv = f_tau + np.concatenate([load.f, load.n])
+        R = c.rotation
+        df = -R @ f_brlv[:3]
+        dn = -R @ f_brlv[3:]
+        r = c.position - com
+        delta[0] += -r[2] * df[0] + r[0] * df[2] - dn[1]
+        delta[1] += -r[2] * df[1] + r[1] * df[2] + dn[0]
+    return gain * delta
+
+
+def _clip(v: np.ndarray, n: float) -> np.ndarray:
+    norm = float(np.linalg.norm(v))
+    return v if norm <= n or norm == 0 else v * (n / norm)
+
+
+def merit(brlv, penalty: float) -> float:
+    """Line-search merit of a state: ``norm^2 + penalty * sum(max(0, |e| - 1)^2)`` [-]."""
+    over = [np.maximum(np.abs(brlv.tau_all) - 1.0, 0.0)]
+    over += [
+        np.maximum(np.abs(np.concatenate([lb.f, lb.n])) - 1.0, 0.0) for lb in brlv.limbs.values()
+    ]
+    v = np.concatenate(over)
+    return float(brlv.norm**2 + penalty * v @ v)
+
+
+@dataclass
+class _Eval:
+    q: np.ndarray
+    com: np.ndarray
+    ik: object
+    sol: WrenchSolution | None
+    merit: float
+
+
+def optimize_robot_state(
+    robot: Robot,
+    contacts: Sequence[ContactState],
+    q_init: np.ndarray,
+    bodies: Sequence[Body] = (),
+    *,
+    com_init: np.ndarray | None = None,
+    config: OptimizerConfig | None = None,
+    phase: str = "initial",
+    target_limb: str | None = None,
+) -> OptimizerResult:
+    """Algorithm 1: a static state on ``contacts`` that minimises the BRLV.
+
+    Each iteration evaluates a CoM target (IK, then the wrench QP), then proposes the next
+    target with ``calc_cog_to_reduce_brlv`` (:func:`com_step`, clipped to ``max_step``). A
+    proposal is accepted when it lowers the :func:`merit` (BRLV norm squared plus a penalty on
+    elements above 1); otherwise the step is halved up to ``max_halvings`` times. When Eq. 6-7
+    gives no descent, a finite-difference gradient of the merit in the CoM's (x, y) is
+    line-searched instead (``fd_fallback``); the loop stops when neither helps. A CoM target
+    whose stance has no static equilibrium at all is
+    followed by a step toward the contacts' centroid.
+
+    Args:
+        robot: robot profile.
+        contacts: contact states to hold (the robot's contact frames go onto them).
+        q_init: starting configuration (warm start of the first IK), shape (nq,).
+        bodies: scene bodies the robot must not penetrate.
+        com_init: first CoM target [m], world (default: the CoM at ``q_init``).
+        config: algorithm parameters.
+        phase, target_limb: labels copied into the returned state.
+    """
+    cfg = config or OptimizerConfig()
+    t_start = time.perf_counter()
+    q = robot.check_configuration(q_init, "q_init").copy()
+    model, data = robot.model, robot.model.createData()
+    c = pin.centerOfMass(model, data, q).copy() if com_init is None else np.array(com_init, float)
+    if c.shape != (3,) or not np.all(np.isfinite(c)):
+        raise InvalidInput("com_init", com_init, "must be a finite 3-vector [m]")
+    centroid = np.mean([ct.position for ct in contacts], axis=0)
+    timers = {"ik": 0.0, "qp": 0.0}
+    evaluations = 0
+
+    def evaluate(target: np.ndarray, q_start: np.ndarray) -> _Eval:
+        nonlocal evaluations
+        evaluations += 1
+        t0 = time.perf_counter()
+        ik = solve_ik(
+            robot,
+            contacts,
+            target,
+            q_start,
+            bodies,
+            solver=cfg.ik_solver,
+            max_iterations=cfg.ik_max_iterations,
+        )
+        timers["ik"] += time.perf_counter() - t0
+        qk = np.array(ik.q)
+        com = pin.centerOfMass(model, data, qk).copy()
+        if not ik.converged:
+            return _Eval(qk, com, ik, None, np.inf)
+        t0 = time.perf_counter()
+        try:
+            sol = optimize_brlv(
+                robot, qk, contacts, cfg.solver, torque_weight=cfg.torque_weight, data=data
+            )
+        except InfeasibleStance:
+            sol = None
+        timers["qp"] += time.perf_counter() - t0
+        return _Eval(
+            qk, com, ik, sol, np.inf if sol is None else merit(sol.brlv, cfg.violation_penalty)
+        )
+
+    def record(it: int, target: np.ndarray, e: _Eval, step: np.ndarray) -> IterationRecord:
+        b = e.sol.brlv if e.sol is not None else None
+        return IterationRecord(
+            it,
+            target.copy(),
+            e.com,
+            e.ik.converged,
+            e.ik.iterations,
+            b.norm if b else np.nan,
+            b.max_abs if b else np.nan,
+            tuple(b.above_one()) if b else (),
+            bool(e.sol is not None and e.sol.feasible),
+            step,
+        )
+
+    @dataclass
+    class _Accepted:
+        result: _Eval
+        com_target: np.ndarray
+
+    def line_search(cur: _Eval, step: np.ndarray) -> _Accepted | None:
+        trial_step = step
+        for _ in range(cfg.max_halvings + 1):
+            if np.linalg.norm(trial_step) < cfg.min_step:
+                return None
+            trial = evaluate(cur.com + trial_step, cur.q)
+            if trial.ik.converged and (trial.merit < cur.merit or cur.sol is None):
+                return _Accepted(trial, cur.com + trial_step)
+            trial_step = trial_step * 0.5
+        return None
+
+    def fd_direction(cur: _Eval) -> np.ndarray:
+        """Steepest descent of the merit in the CoM's (x, y), by finite differences."""
+        g = np.zeros(3)
+        h = cfg.fd_step
+        for axis in (0, 1):
+            e = np.zeros(3)
+            e[axis] = h
+            trial = evaluate(cur.com + e, cur.q)
+            if not np.isfinite(trial.merit):
+                return np.zeros(3)
+            g[axis] = (trial.merit - cur.merit) / h
+        return _clip(-g * cfg.max_step / max(float(np.linalg.norm(g)), 1e-12), cfg.max_step)
+
+    history: list[IterationRecord] = []
+    # best states by (max |BRLV| to 1e-3, BRLV norm): among feasible ones, and among all
+    best: tuple[tuple[float, float], int, _Eval] | None = None
+    best_any: tuple[tuple[float, float], int, _Eval] | None = None
+    cur = evaluate(c, q)
+    target = c
+    reason, converged = "loop limit", False
+    stale = 0
+    prev_merit = np.inf
+    for it in range(cfg.max_iterations):
+        if not cur.ik.converged:
+            history.append(record(it, target, cur, np.zeros(3)))
+            reason = f"inverse kinematics failed: {cur.ik.message}"
+            break
+        if cur.sol is not None:
+            key = (round(cur.sol.brlv.max_abs, 3), cur.sol.brlv.norm)
+            if best_any is None or key < best_any[0]:
+                best_any = (key, it, cur)
+            if cur.sol.feasible:
+                if best is None or key < best[0]:
+                    best = (key, it, cur)
+                gain = (prev_merit - cur.merit) / max(prev_merit, 1e-12)
+                stale = 0 if gain >= cfg.min_improvement else stale + 1
+            prev_merit = cur.merit
+            step = _clip(com_step(robot, cur.sol, cur.com, cfg.gamma, cfg.com_gain), cfg.max_step)
+        else:  # no equilibrium: move toward the support
+            step = _clip((centroid - cur.com) * np.array([1.0, 1.0, 0.0]), cfg.max_step)
+        history.append(record(it, target, cur, step))
+        if best is not None and stale >= cfg.patience:
+            reason, converged = "BRLV converged", True
+            break
+        accepted = line_search(cur, step)
+        if accepted is None and cur.sol is not None and cfg.fd_fallback:
+            accepted = line_search(cur, fd_direction(cur))
+        if accepted is not None:
+            target = accepted.com_target
+            accepted = accepted.result
+        if accepted is None:
+            if best is not None:
+                reason, converged = "no CoM step lowers the BRLV (converged)", True
+            else:
+                reason = "no CoM step lowers the BRLV and no feasible state was found"
+            break
+        cur = accepted
+    chosen = best if best is not None else best_any
+    state = None
+    if chosen is not None:
+        e = chosen[2]
+        state = RobotState(
+            phase,
+            target_limb,
+            e.q.copy(),
+            e.com,
+            tuple(contacts),
+            e.sol.wrenches,
+            e.sol.tau,
+            e.sol.brlv,
+            e.sol.feasible,
+        )
+    return OptimizerResult(
+        state=state,
+        feasible=best is not None,
+        converged=converged,
+        reason=reason,
+        history=tuple(history),
+        best_iteration=chosen[1] if chosen else -1,
+        time_ik=timers["ik"],
+        time_qp=timers["qp"],
+        time_total=time.perf_counter() - t_start,
+        solution=chosen[2].sol if chosen else None,
+        evaluations=evaluations,
+    )

@@ -1,0 +1,53 @@
+"""Plots of optimizer and planner results (matplotlib, headless Agg backend)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+from planner.optimizer import OptimizerResult
+
+
+def plot_history(result: OptimizerResult, path: str | Path, limb: str = "right_foot") -> Path:
+    """The paper's Fig. 3: BRLV norm per iteration (left) and ``limb``'s elements above 1.0.
+
+    The right panel plots, for every BRLV element of ``limb`` (chain torques, force, moment)
+    that exceeds 1.0 in some iteration, its absolute value over the iterations.
+    """
+    path = Path(path)
+    hist = result.history
+    its = [h.iteration for h in hist]
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 3.8), constrained_layout=True)
+    ax1.plot(its, [h.brlv_norm for h in hist], "o-", label="BRLV norm")
+    ax1.plot(its, [h.brlv_max for h in hist], "s--", label="max |BRLV|")
+    ax1.axhline(1.0, color="k", lw=0.8, ls=":")
+    for h in hist:
+        if h.feasible:
+            ax1.axvline(h.iteration, color="g", alpha=0.12, lw=6)
+    ax1.set_xlabel("iteration")
+    ax1.set_ylabel("[-]")
+    ax1.set_title("BRLV per iteration (green: feasible)")
+    ax1.legend()
+    series: dict[str, list[float]] = {}
+    for k, h in enumerate(hist):
+        for who, comp, v in h.above_one:
+            if who in (limb, "joint"):
+                series.setdefault(comp, [np.nan] * len(hist))[k] = abs(v)
+    if series:
+        for comp, vals in sorted(series.items()):
+            ax2.plot(its, vals, "o-", label=comp)
+        ax2.legend(fontsize=7)
+    else:
+        ax2.text(0.5, 0.5, "no element above 1.0", ha="center", transform=ax2.transAxes)
+    ax2.axhline(1.0, color="k", lw=0.8, ls=":")
+    ax2.set_xlabel("iteration")
+    ax2.set_title(f"|BRLV| elements > 1.0 ({limb} and joints)")
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path

@@ -1,0 +1,141 @@
+"""Convex-hull collision distances and their linearisation (planner.collision)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+from planner.collision import CollisionChecker, robot_shapes
+from planner.geometry import Box, Cylinder, rotation_about
+from planner.pybullet_world import PyBulletWorld
+from planner.robot import load_robot
+
+
+@pytest.fixture(scope="module", params=["talos", "g1"])
+def robot(request):
+    return load_robot(request.param)
+
+
+def _bodies():
+    return (
+        Box([0.3, 0.4, 0.05], [0.35, -0.2, 0.9], rotation_about("y", 0.3), name="slab"),
+        Box([0.1, 0.1, 0.1], [0.1, 0.35, 0.6], rotation_about("z", 0.5), name="cube"),
+        Cylinder(0.02, 0.8, [0.3, 0.0, 1.1], rotation_about("x", np.pi / 2), name="bar"),
+    )
+
+
+def _perturbed(robot, seed=0, scale=0.3):
+    rng = np.random.default_rng(seed)
+    m = robot.model
+    dq = rng.normal(scale=scale, size=m.nv)
+    dq[6:][robot.locked] = 0.0
+    q = pin.integrate(m, robot.q_reference, dq)
+    q[7:] = np.clip(q[7:], m.lowerPositionLimit[7:], m.upperPositionLimit[7:])
+    return q
+
+
+def test_hulls_contain_every_mesh_vertex(robot):
+    """Every collision-mesh vertex lies inside (or on) its shape: distance to it <= 0."""
+    import coal
+
+    shapes = robot_shapes(robot)
+    gm = pin.buildGeomFromUrdf(
+        robot.model,
+        str(robot.urdf_path),
+        pin.GeometryType.COLLISION,
+        package_dirs=robot.package_dirs,
+    )
+    req = coal.DistanceRequest()
+    req.enable_signed_distance = True
+    for shape, go in zip(shapes.shapes, gm.geometryObjects, strict=True):
+        if not isinstance(go.geometry, coal.BVHModelBase):
+            continue
+        verts = np.asarray(go.geometry.vertices())
+        for v in verts[:: max(1, len(verts) // 25)]:
+            res = coal.DistanceResult()
+            d = coal.distance(
+                shape,
+                coal.Transform3s(),
+                coal.Sphere(1e-9),
+                coal.Transform3s(np.eye(3), v),
+                req,
+                res,
+            )
+            assert d <= 1e-6, (go.name, d)
+
+
+def test_distances_agree_with_pybullet(robot):
+    """Robot-to-body distances equal PyBullet's closest points (both convex hulls) within 3 mm."""
+    bodies = _bodies()
+    checker = CollisionChecker(robot, bodies)
+    with PyBulletWorld(robot, bodies) as world:
+        for seed in range(4):
+            q = _perturbed(robot, seed)
+            ours = checker.min_clearance(q, self_collision=False, activation=0.5).value
+            theirs = world.closest_distance(q, max_distance=0.5).distance
+            if np.isfinite(theirs) or np.isfinite(ours):
+                assert ours == pytest.approx(theirs, abs=3e-3)
+
+
+def test_linearisation_matches_finite_differences(talos):
+    """G dq predicts the change of each pair's distance to first order (central differences)."""
+    bodies = _bodies()
+    checker = CollisionChecker(talos, bodies)
+    m = talos.model
+    q = _perturbed(talos, 3, 0.2)
+    d = m.createData()
+    pin.computeJointJacobians(m, d, q)
+    pairs = [p for p in checker.pairs(d, activation=0.3) if p[3] > 0.01]
+    assert pairs
+    rng = np.random.default_rng(1)
+    dq = rng.normal(size=m.nv)
+    dq *= 1e-4 / np.linalg.norm(dq)
+    d2 = m.createData()
+    for a, b, is_self, _dist, p1, _, n in pairs[:15]:
+        grad = -n @ checker._point_jacobian(d, a, p1, {})
+        if is_self:
+            continue  # robot-robot witness points move on both shapes; checked in the IK tests
+        moved = []
+        for sign in (1, -1):
+            pin.computeJointJacobians(m, d2, pin.integrate(m, q, sign * dq))
+            hit = [p for p in checker.pairs(d2, activation=1.0) if p[:3] == (a, b, False)]
+            moved.append(hit[0][3])
+        fd = (moved[0] - moved[1]) / 2
+        assert fd == pytest.approx(grad @ dq, abs=2e-6 + 0.05 * abs(fd))
+
+
+def test_penetration_is_negative_and_self_collision_detected(talos):
+    """A box through the knee gives a negative distance; crossed legs collide."""
+    knee = Box([0.3, 0.3, 0.1], [0.05, 0.1, 0.5], name="through_knee")
+    checker = CollisionChecker(talos, (knee,))
+    q = np.array(talos.q_reference)
+    assert checker.min_clearance(q, self_collision=False).value < -0.02
+    assert CollisionChecker(talos).min_clearance(q).value > 0.0  # standing is self-free
+    crossed = q.copy()
+    crossed[7 + talos.joint_index("leg_left_2_joint")] = -0.5
+    crossed[7 + talos.joint_index("leg_right_2_joint")] = 0.5
+    assert CollisionChecker(talos).min_clearance(crossed).value < 0.0
+
+
+def test_ignore_limbs_drops_only_distal_shapes_against_given_bodies(talos):
+    """A foot standing on a box is ignored against that box only, the shin is not."""
+    step = Box([0.4, 0.4, 0.1], [0.0, -0.085, -0.05], name="step")
+    other = Box([0.2, 0.2, 0.1], [0.0, 0.085, -0.05], name="other")
+    checker = CollisionChecker(talos, (step, other))
+    q = np.array(talos.q_reference)
+    d = talos.model.createData()
+    pin.forwardKinematics(talos.model, d, q)
+    all_pairs = {(a, b) for a, b, s, *_ in checker.pairs(d, activation=0.05) if not s}
+    kept = {(a, b) for a, b, s, *_ in checker.pairs(d, {"right_foot": [0]}, 0.05) if not s}
+    dropped = all_pairs - kept
+    assert dropped and all(b == 0 for _, b in dropped)
+    assert all(checker.shapes.distal["right_foot"][a] for a, _ in dropped)
+    assert any(b == 1 for _, b in kept)  # the other foot still sees its box
+
+
+def test_skipped_self_pairs_touch_at_reference(talos):
+    """Self pairs left out are those already touching at the reference posture."""
+    shapes = robot_shapes(talos)
+    assert len(shapes.self_pairs) > 500
+    assert len(shapes.self_pairs_skipped) < 0.1 * len(shapes.self_pairs)

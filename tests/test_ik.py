@@ -1,0 +1,170 @@
+"""Tests of the whole-body inverse kinematics (planner.ik)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+from planner.collision import CollisionChecker
+from planner.contact import ContactState
+from planner.exceptions import IKNotConverged, InvalidInput, UnreachableContact
+from planner.geometry import Box, rotation_about
+from planner.ik import SOLVERS, solve_ik
+from planner.robot import load_robot
+
+
+def _frame(robot, q, limb):
+    m = robot.model
+    d = m.createData()
+    pin.framesForwardKinematics(m, d, q)
+    return d.oMf[robot.limb(limb).frame_id]
+
+
+def _target(robot, limb, offset=(0.0, 0.0, 0.0), rotation=None, q=None):
+    M = _frame(robot, robot.q_reference if q is None else q, limb)
+    R = M.rotation if rotation is None else rotation @ M.rotation
+    return ContactState(limb, M.translation + np.asarray(offset), R)
+
+
+def _com(robot, q):
+    m = robot.model
+    return pin.centerOfMass(m, m.createData(), q).copy()
+
+
+def _check_reached(robot, result, contacts):
+    for c in contacts:
+        M = _frame(robot, result.q, c.limb)
+        assert np.linalg.norm(M.translation - c.position) <= 1e-4, c.limb
+        angle = np.linalg.norm(pin.log3(c.rotation.T @ M.rotation))
+        assert angle <= 1e-3, c.limb
+
+
+SCALE = {"talos": 1.0, "g1": 0.55}
+
+
+def _stance(robot):
+    """Feet on the ground (one stepped forward), right hand raised in front."""
+    s = SCALE[robot.name]
+    return [
+        _target(robot, "left_foot"),
+        _target(robot, "right_foot", (0.1 * s, 0.0, 0.04 * s), rotation_about("z", -0.1)),
+        _target(robot, "right_hand", (0.2 * s, 0.05 * s, 0.25 * s), rotation_about("y", -0.3)),
+    ]
+
+
+@pytest.mark.parametrize("solver", SOLVERS)
+@pytest.mark.parametrize("name", ["talos", "g1"])
+def test_reaches_contact_and_com_targets(name, solver):
+    """From half-sitting, contacts reach their targets within 1e-4 m / 1e-3 rad, CoM on x, y."""
+    robot = load_robot(name)
+    contacts = _stance(robot)
+    com = _com(robot, robot.q_reference) + np.array([0.02 * SCALE[name], -0.01, 0.3])
+    result = solve_ik(robot, contacts, com, robot.q_reference, solver=solver)
+    assert result.converged, result.message
+    _check_reached(robot, result, contacts)
+    assert np.abs(_com(robot, result.q)[:2] - com[:2]).max() <= 1e-3
+    assert result.min_clearance >= 0.0
+    assert max(e[0] for e in result.contact_errors.values()) <= 1e-4
+
+
+@pytest.mark.parametrize("name", ["talos", "g1"])
+def test_joint_limits_and_locked_joints_respected(name):
+    """The solution stays within the joint limits and keeps the locked joints fixed."""
+    robot = load_robot(name)
+    m = robot.model
+    s = SCALE[name]
+    contacts = [
+        _target(robot, "left_foot"),
+        _target(robot, "right_foot"),
+        _target(robot, "left_hand", (0.35 * s, 0.1 * s, 0.45 * s)),
+    ]
+    result = solve_ik(robot, contacts, None, robot.q_reference)
+    q = result.q
+    assert np.all(q[7:] >= m.lowerPositionLimit[7:] - 1e-12)
+    assert np.all(q[7:] <= m.upperPositionLimit[7:] + 1e-12)
+    np.testing.assert_array_equal(q[7:][robot.locked], robot.q_reference[7:][robot.locked])
+    assert not q.flags.writeable
+
+
+def test_box_across_the_arm_is_not_penetrated():
+    """A box across the arm's straight-path solution is not penetrated by the new solution."""
+    robot = load_robot("talos")
+    hand = _frame(robot, robot.q_reference, "right_hand")
+    goal = hand.translation + np.array([0.35, 0.05, 0.35])
+    contacts = [
+        _target(robot, "left_foot"),
+        _target(robot, "right_foot"),
+        ContactState("right_hand", goal, hand.rotation),
+    ]
+    com = _com(robot, robot.q_reference)
+    free = solve_ik(robot, contacts, com, robot.q_reference)
+    assert free.converged, free.message
+    # a box on the forearm of the unobstructed solution, between the shoulder and the target
+    m = robot.model
+    d = m.createData()
+    pin.forwardKinematics(m, d, free.q)
+    elbow = d.oMi[m.getJointId("arm_right_4_joint")].translation
+    box = Box([0.08, 0.08, 0.08], elbow + np.array([0.0, -0.06, 0.0]), name="obstacle")
+    checker = CollisionChecker(robot, [box])
+    assert checker.min_clearance(free.q, self_collision=False).value < -0.02
+    result = solve_ik(robot, contacts, com, robot.q_reference, [box])
+    assert result.converged, result.message
+    assert result.min_clearance >= -1e-3
+    # every sphere is checked against the box: the hand's target does not touch it
+    assert checker.min_clearance(result.q, self_collision=False).value >= -1e-3
+    _check_reached(robot, result, contacts)
+
+
+def test_target_out_of_reach_raises_naming_the_limb():
+    """A hand target far beyond the arm's length raises UnreachableContact naming the limb."""
+    robot = load_robot("talos")
+    contacts = [_target(robot, "left_foot"), _target(robot, "left_hand", (0.0, 0.0, 2.0))]
+    with pytest.raises(UnreachableContact, match="left_hand"):
+        solve_ik(robot, contacts, None, robot.q_reference)
+
+
+def test_nan_inputs_raise_invalid_input_naming_the_field():
+    """NaN in the CoM target or the initial configuration raises InvalidInput naming it."""
+    robot = load_robot("talos")
+    contacts = [_target(robot, "left_foot")]
+    with pytest.raises(InvalidInput, match="com_target"):
+        solve_ik(robot, contacts, [np.nan, 0.0, 0.9], robot.q_reference)
+    q = robot.q_reference.copy()
+    q[10] = np.nan
+    with pytest.raises(InvalidInput, match="q_init"):
+        solve_ik(robot, contacts, None, q)
+    with pytest.raises(InvalidInput, match="position"):
+        ContactState("left_foot", [np.nan, 0.0, 0.0], np.eye(3))
+
+
+def test_warm_start_needs_far_fewer_iterations():
+    """Re-solving with the CoM moved by 13 mm from the previous solution takes few iterations."""
+    robot = load_robot("talos")
+    contacts = [
+        _target(robot, "left_foot"),
+        _target(robot, "right_foot", (0.2, 0.0, 0.1)),
+        _target(robot, "right_hand", (0.3, 0.0, 0.2)),
+        _target(robot, "left_hand", (0.3, 0.0, 0.2)),
+    ]
+    com = _com(robot, robot.q_reference) + np.array([0.05, 0.0, 0.0])
+    cold = solve_ik(robot, contacts, com, robot.q_reference)
+    assert cold.converged, cold.message
+    warm = solve_ik(robot, contacts, com + np.array([0.013, 0.0, 0.0]), cold.q)
+    assert warm.converged, warm.message
+    assert warm.iterations <= 3
+    assert warm.iterations * 2 <= cold.iterations
+
+
+def test_failure_raises_with_the_last_configuration():
+    """An unreachable CoM target raises IKNotConverged keeping q and the remaining errors."""
+    robot = load_robot("talos")
+    contacts = [_target(robot, "left_foot"), _target(robot, "right_foot")]
+    com = _com(robot, robot.q_reference) + np.array([2.0, 0.0, 0.0])
+    result = solve_ik(robot, contacts, com, robot.q_reference, max_iterations=30)
+    assert not result.converged
+    with pytest.raises(IKNotConverged) as info:
+        solve_ik(robot, contacts, com, robot.q_reference, max_iterations=30, raise_on_failure=True)
+    assert info.value.q.shape == (robot.model.nq,)
+    assert info.value.errors["com"] > 0.1
+    assert "left_foot.position" in info.value.errors
