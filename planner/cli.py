@@ -195,7 +195,7 @@ def balance_main(argv=None) -> int:
     if not args.no_pictures:
         from planner.pybullet_world import Camera, PyBulletWorld, save_png
 
-        cam = Camera(target=tuple(c0 + [0.15, 0.0, -0.25]), distance=2.3, yaw=-50, pitch=-12)
+        cam = Camera(target=(c0[0] + 0.1, 0.0, 0.85), distance=3.0, yaw=-30, pitch=-10)
         with PyBulletWorld(robot, scene.bodies) as world:
             world.set_configuration(q0)
             save_png(out / "initial_pose.png", world.render(480, 360, cam))
