@@ -72,7 +72,7 @@ def balance_problem(
     return scene, robot, contacts, q, c_far
 
 
-def print_history(result: OptimizerResult, file=sys.stdout) -> None:
+def print_history(result: OptimizerResult, file=None) -> None:
     """Per-iteration table: BRLV norm, max |BRLV|, elements above 1, feasibility, CoM."""
     from rich.console import Console
     from rich.table import Table
@@ -100,7 +100,7 @@ def print_history(result: OptimizerResult, file=sys.stdout) -> None:
             f"{h.com[1]:.3f}",
             str(h.ik_iterations),
         )
-    Console(file=file, width=110).print(t)
+    Console(file=file or sys.stdout, width=110).print(t)
 
 
 def _history_json(result: OptimizerResult) -> dict:

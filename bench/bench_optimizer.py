@@ -1,0 +1,103 @@
+"""Benchmark of the robot-state optimizer on the ladder balance (issue 2).
+
+Prints the median wall time of: one wrench QP per solver (3 and 4 contacts), one IK (cold and
+warm), one optimizer evaluation (IK + QP + CoM step), the whole balance optimisation; and the
+ratio of the last to the paper's 2.7 s (14 iterations, EusLisp on a Core i7-3520M).
+
+    .venv/bin/python bench/bench_optimizer.py [--repeat N]
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import statistics
+import time
+
+import numpy as np
+
+from planner.cli import balance_problem
+from planner.contact import contact_from_candidate
+from planner.ik import solve_ik
+from planner.optimizer import OptimizerConfig, com_step, optimize_robot_state
+from planner.statics import optimize_brlv
+
+PAPER_BALANCE_S = 2.7
+
+
+def median_time(fn, repeat: int) -> float:
+    times = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times)
+
+
+def main(argv=None) -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--repeat", type=int, default=7, help="runs of the whole optimisation")
+    args = ap.parse_args(argv)
+    scene, robot, contacts, q0, c0 = balance_problem()
+    result = optimize_robot_state(robot, contacts, q0, scene.bodies, com_init=c0)
+    q = np.array(result.state.q)
+    left = contact_from_candidate("left_foot", scene.candidate("step1/left"), robot.mass)
+    rows = []
+    for solver in ("daqp", "quadprog", "osqp"):
+        for cs in (contacts, [*contacts, left]):
+            t = median_time(lambda s=solver, c=cs: optimize_brlv(robot, q, c, s), 200)
+            rows.append(
+                (f"wrench QP (build + solve + checks), {len(cs)} contacts, {solver}", t, "")
+            )
+    cold = median_time(
+        lambda: solve_ik(
+            robot, contacts, c0, np.array(robot.q_reference), scene.bodies, max_iterations=300
+        ),
+        5,
+    )
+    rows.append(("IK cold (from half-sitting at the origin)", cold, "may stall: local"))
+    target = result.state.com + [0.013, 0.0, 0.0]
+    warm = median_time(lambda: solve_ik(robot, contacts, target, q, scene.bodies), 30)
+    rows.append(("IK warm (CoM moved 13 mm)", warm, ""))
+
+    def evaluation():
+        ik = solve_ik(robot, contacts, target, q, scene.bodies)
+        sol = optimize_brlv(robot, ik.q, contacts, "daqp")
+        com_step(robot, sol, target)
+
+    rows.append(("optimizer evaluation (IK + QP + Eq. 6-7)", median_time(evaluation, 30), ""))
+    runs = [
+        optimize_robot_state(robot, contacts, q0, scene.bodies, com_init=c0)
+        for _ in range(args.repeat)
+    ]
+    total = statistics.median(r.time_total for r in runs)
+    r0 = runs[0]
+    rows.append(
+        (
+            f"whole balance optimisation ({r0.iterations} iterations, "
+            f"{r0.evaluations} evaluations)",
+            total,
+            f"paper 2.7 s -> x{PAPER_BALANCE_S / total:.1f} faster",
+        )
+    )
+    rows.append(("  of which IK", statistics.median(r.time_ik for r in runs), ""))
+    rows.append(("  of which wrench QP", statistics.median(r.time_qp for r in runs), ""))
+    cfg20 = OptimizerConfig(max_iterations=20)
+    t20 = median_time(
+        lambda: optimize_robot_state(robot, contacts, q0, scene.bodies, com_init=c0, config=cfg20),
+        3,
+    )
+    rows.append(("balance with the sequencer's 20-iteration cap", t20, ""))
+    print(
+        f"machine: {os.cpu_count()} cores; medians; result feasible={r0.feasible}, "
+        f"first feasible iteration {r0.first_feasible_iteration}, "
+        f"max|BRLV| {r0.state.brlv_max:.3f}, norm {r0.state.brlv.norm:.3f}"
+    )
+    print(f"{'what':62s} {'median':>12s}  note")
+    for name, t, note in rows:
+        unit = f"{t * 1e6:9.0f} us" if t < 1e-3 else f"{t * 1e3:9.2f} ms"
+        print(f"{name:62s} {unit:>12s}  {note}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,104 @@
+"""The robot-state optimizer (Algorithm 1) on the paper's ladder-balance experiment."""
+
+import numpy as np
+import pytest
+
+from planner.cli import balance_problem
+from planner.contact import ContactState
+from planner.exceptions import InvalidInput, SolverNotFound, UnreachableContact
+from planner.optimizer import OptimizerConfig, optimize_robot_state
+from planner.verify import check_state
+
+
+@pytest.fixture(scope="module")
+def balance():
+    scene, robot, contacts, q0, c0 = balance_problem()
+    result = optimize_robot_state(robot, contacts, q0, scene.bodies, com_init=c0)
+    return scene, robot, contacts, q0, c0, result
+
+
+def test_balance_starts_infeasible_and_becomes_feasible(balance):
+    """Fig. 3: infeasible at iteration 0 (BRLV > 1), feasible within a few iterations."""
+    *_, result = balance
+    first = result.history[0]
+    assert not first.feasible and first.brlv_max > 1.0 and first.above_one
+    assert result.feasible
+    assert result.first_feasible_iteration is not None
+    assert result.first_feasible_iteration <= 5
+
+
+def test_balance_ends_with_a_lower_brlv_norm(balance):
+    """The returned state's BRLV norm is below iteration 0's and below the first feasible one."""
+    *_, result = balance
+    first_feasible = next(h for h in result.history if h.feasible)
+    assert result.state.brlv.norm < result.history[0].brlv_norm
+    assert result.state.brlv.norm < first_feasible.brlv_norm
+    assert result.state.brlv_max <= 1.0 + 1e-6
+
+
+def test_balance_state_passes_independent_checks(balance):
+    """RNEA equilibrium within 1e-6 m g, torques, Eq. 3, contact poses 1 mm / 1 deg, |BRLV| <= 1."""
+    _, robot, contacts, *_, result = balance
+    s = result.state
+    check = check_state(robot, s.q, s.contacts, s.wrenches, s.tau)
+    assert check.base_residual_mg < 1e-6
+    assert check.torque_mismatch < 1e-6
+    assert check.torque_ratio <= 1.0 + 1e-6
+    assert check.wrench_violation <= 1e-6
+    assert check.position_error < 1e-3 and check.rotation_error < np.deg2rad(1.0)
+    assert check.ok()
+    assert [c.limb for c in s.contacts] == [c.limb for c in contacts]
+
+
+def test_balance_state_is_collision_free_in_pybullet(balance):
+    """PyBullet's mesh distances (independent of the planner's hulls) show no penetration."""
+    from planner.pybullet_world import PyBulletWorld
+
+    scene, robot, _, *_, result = balance
+    with PyBulletWorld(robot, scene.bodies) as world:
+        # the contacting hands and foot touch their rail and tread; check everything else
+        distal = ["right_sole_link", "gripper_left_base_link", "gripper_right_base_link"]
+        prox = world.closest_distance(result.state.q, exclude_links=distal)
+    assert prox.distance > -2e-3, prox
+
+
+def test_history_records_the_com_path(balance):
+    """Each iteration's CoM moves at most the 13 mm step (plus the IK tolerance)."""
+    *_, result = balance
+    coms = np.array([h.com for h in result.history])
+    steps = np.linalg.norm(np.diff(coms[:, :2], axis=0), axis=1)
+    assert np.all(steps <= 0.013 + 2e-3)
+
+
+def test_deterministic(balance):
+    """The same problem gives the same result, bit for bit."""
+    scene, robot, contacts, q0, c0, result = balance
+    again = optimize_robot_state(robot, contacts, q0, scene.bodies, com_init=c0)
+    np.testing.assert_array_equal(again.state.q, result.state.q)
+    assert again.iterations == result.iterations
+
+
+def test_solvers_give_the_same_balance(balance):
+    """quadprog inside Algorithm 1 reaches the same final max|BRLV| as daqp."""
+    scene, robot, contacts, q0, c0, result = balance
+    other = optimize_robot_state(
+        robot, contacts, q0, scene.bodies, com_init=c0, config=OptimizerConfig(solver="quadprog")
+    )
+    assert other.feasible
+    assert other.state.brlv_max == pytest.approx(result.state.brlv_max, abs=1e-4)
+
+
+def test_bad_input(balance):
+    """NaN CoM target, unknown solver and unreachable contacts raise errors naming them."""
+    scene, robot, contacts, q0, _, _ = balance
+    with pytest.raises(InvalidInput, match="com_init"):
+        optimize_robot_state(robot, contacts, q0, scene.bodies, com_init=[np.nan, 0, 1])
+    with pytest.raises(SolverNotFound, match="cplex"):
+        OptimizerConfig(solver="cplex")
+    far = ContactState("left_hand", [3.0, 0.0, 1.0], np.eye(3), contacts[1].limits)
+    with pytest.raises(UnreachableContact, match="left_hand"):
+        optimize_robot_state(robot, [contacts[0], contacts[1], far], q0, scene.bodies)
+    q = np.array(q0)
+    q[12] = np.nan
+    with pytest.raises(InvalidInput, match="q_init"):
+        optimize_robot_state(robot, contacts, q, scene.bodies)
