@@ -116,7 +116,7 @@ class BRLV:
         out = [
             ("joint", n, float(v))
             for n, v in zip(self.joint_names, self.tau_all, strict=True)
-            if abs(v) > 1.0
+            if abs(v) > 1.0 + tol
         ]
         for lb in self.limbs.values():
             for name, v in zip(COMPONENTS, np.concatenate([lb.f, lb.n]), strict=True):
