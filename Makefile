@@ -34,5 +34,9 @@ format: $(STAMP)
 bench: $(STAMP)
 	$(BIN)/python bench/bench_optimizer.py
 
+## pictures of every scene with Talos in its start state (docs/img/scene_*.png)
+scene-pictures: $(STAMP)
+	$(BIN)/python -m scenes.pictures --out docs/img
+
 clean:
 	rm -rf $(VENV) out .pytest_cache .ruff_cache *.egg-info
