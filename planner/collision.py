@@ -224,6 +224,13 @@ class CollisionChecker:
         self._req = _request()
         self._data = self.model.createData()
         self.work_data = self.model.createData()
+        # temporal coherence: lower bounds [m] on every pair's distance, kept valid by
+        # subtracting how far each shape may have moved since the previous call
+        n = len(self.shapes.shapes)
+        self._env_lb = np.full((n, len(self.bodies)), -np.inf)
+        self._self_lb = np.full(len(self.shapes.self_pairs), -np.inf)
+        self._prev: tuple[np.ndarray, np.ndarray] | None = None
+        self.gjk_calls = 0
 
     @property
     def self_pairs_skipped(self) -> np.ndarray:
@@ -248,6 +255,24 @@ class CollisionChecker:
         s = self.shapes
         return np.array([data.oMi[int(j)].act(c) for j, c in zip(s.joints, s.centres, strict=True)])
 
+    def _update_bounds(self, c: np.ndarray, data) -> None:
+        """Lower the distance bounds by the largest motion of each shape since the last call.
+
+        A point within ``radius`` of a shape's bounding centre moves by at most
+        ``|delta centre| + angle * radius`` when the shape turns by ``angle`` [rad].
+        """
+        R = np.array([data.oMi[int(j)].rotation for j in self.shapes.joints])
+        if self._prev is not None:
+            c0, R0 = self._prev
+            cos = (np.einsum("sij,sij->s", R0, R) - 1.0) / 2.0
+            angle = np.arccos(np.clip(cos, -1.0, 1.0))
+            motion = np.linalg.norm(c - c0, axis=1) + angle * self.shapes.radii + 1e-9
+            self._env_lb -= motion[:, None]
+            if len(self._self_lb):
+                pairs = self.shapes.self_pairs
+                self._self_lb -= motion[pairs[:, 0]] + motion[pairs[:, 1]]
+        self._prev = (c, R)
+
     def pairs(
         self,
         data,
@@ -264,6 +289,7 @@ class CollisionChecker:
         """
         s = self.shapes
         c = self._world_centres(data)
+        self._update_bounds(c, data)
         tf: dict[int, coal.Transform3s] = {}
 
         def transform(i: int) -> coal.Transform3s:
@@ -282,7 +308,9 @@ class CollisionChecker:
                 - s.radii[:, None]
                 - self._brad[None]
             )
-            near = gap < activation
+            lb = np.maximum(self._env_lb, gap)
+            self._env_lb = lb
+            near = lb < activation
             if ignore_limbs:
                 near &= ~self._mask(ignore_limbs)
             for a, b in zip(*np.nonzero(near), strict=True):
@@ -290,6 +318,8 @@ class CollisionChecker:
                 d = coal.distance(
                     s.shapes[a], transform(a), self._bshapes[b], self._btf[b], req, res
                 )
+                self.gjk_calls += 1
+                lb[a, b] = d
                 if d < activation:
                     out.append(
                         (
@@ -305,10 +335,14 @@ class CollisionChecker:
         if self_collision and len(s.self_pairs):
             i, k = s.self_pairs[:, 0], s.self_pairs[:, 1]
             gap = np.linalg.norm(c[i] - c[k], axis=1) - s.radii[i] - s.radii[k]
-            for p in np.flatnonzero(gap < activation):
+            lb = np.maximum(self._self_lb, gap)
+            self._self_lb = lb
+            for p in np.flatnonzero(lb < activation):
                 a, b = int(i[p]), int(k[p])
                 res.clear()
                 d = coal.distance(s.shapes[a], transform(a), s.shapes[b], transform(b), req, res)
+                self.gjk_calls += 1
+                lb[p] = d
                 if d < activation:
                     out.append(
                         (

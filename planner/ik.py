@@ -153,7 +153,16 @@ def _check_reach(robot, contacts, q, reach_margin, d):
 
 
 def _touched_bodies(checker, contacts, touch_distance):
-    """``{limb: indices of the bodies within touch_distance [m] of its contact point}``."""
+    """``{limb: indices of the bodies within touch_distance [m] of its contact point}``.
+
+    Cached on the checker per (contacts, distance): the optimizer calls the IK many times with
+    the same contacts.
+    """
+    key = (touch_distance, tuple((c.limb, c.position.tobytes()) for c in contacts))
+    cache = checker.__dict__.setdefault("_touched_cache", {})
+    hit = cache.get(key)
+    if hit is not None:
+        return hit
     out = {}
     for c in contacts:
         near = [
@@ -163,6 +172,9 @@ def _touched_bodies(checker, contacts, touch_distance):
         ]
         if near:
             out[c.limb] = near
+    if len(cache) > 256:
+        cache.clear()
+    cache[key] = out
     return out
 
 
