@@ -33,43 +33,73 @@ def balance_problem(
 
     The start posture holds the balance stance (both hands on the rails, right foot on the
     first tread) with the CoM ``back`` [m] behind the support foot (toward -x, hanging on the
-    arms). It is found as a sequencer would: the IK first puts both feet on the first tread
-    without the scene bodies (a seed away from local minima), then with them, then lifts the
-    left foot clear of the tread and releases it.
+    arms); if no such posture is found the offset is halved, up to twice (G1 uses 9 cm). It
+    is found as a sequencer would: the IK first puts both feet on the first tread without the
+    scene bodies (a seed away from local minima), then with them, then lifts the left foot
+    clear of the tread and releases it. The scene's stance is sized for Talos: the rails are
+    grasped at 85% of the robot's shoulder height above the support tread (for Talos, the
+    scene's own ``rail_*/10``).
     """
     from scenes import make_scene
 
     scene = make_scene(scene_name)
     ts = torque_scale if torque_scale is not None else scene.planner["torque_scale"]
     robot = load_robot(robot_name, torque_scale=ts)
-    stance = scene.stance("balance")
+    stance = dict(scene.stance("balance"))
+    data = robot.model.createData()
+    pin.forwardKinematics(robot.model, data, np.array(robot.q_reference))
+    shoulder = data.oMi[robot.model.getJointId(robot.limb("left_hand").own_joints[0])]
+    height = stance["right_foot"].position[2] + 0.85 * shoulder.translation[2]
+    for hand, side in (("right_hand", "right"), ("left_hand", "left")):
+        rails = [c for c in scene.candidates_for(hand) if c.name.startswith(f"rail_{side}/")]
+        if rails:
+            stance[hand] = min(rails, key=lambda c: abs(c.position[2] - height))
     contacts = [
         contact_from_candidate(limb, cand, robot.mass, f_cst_scaling)
         for limb, cand in stance.items()
     ]
     foot = next(c for c in contacts if c.limb == "right_foot")
-    data = robot.model.createData()
     com0 = pin.centerOfMass(robot.model, data, np.array(robot.q_reference))
-    c_far = np.array([foot.position[0] - back, 0.0, foot.position[2] + com0[2]])
     left = contact_from_candidate("left_foot", scene.candidate("step1/left"), robot.mass)
     lifted = ContactState(
         "left_foot", left.position + [-0.04, 0.0, 0.04], left.rotation, left.limits
     )
+    error = None
+    for attempt in range(3):  # a smaller robot may not lean as far back: halve the offset
+        offset = back / 2**attempt
+        c_far = np.array([foot.position[0] - offset, 0.0, foot.position[2] + com0[2]])
+        try:
+            q = _seed(robot, scene, contacts, left, lifted, c_far, foot, offset)
+        except PlannerError as e:
+            error = e
+            continue
+        return scene, robot, contacts, q, c_far
+    raise error
+
+
+def _seed(robot, scene, contacts, left, lifted, c_far, foot, offset):
+    """IK chain of :func:`balance_problem` (4 contacts, with bodies, lift, 3 contacts)."""
     q = np.array(robot.q_reference)
-    q[0] += foot.position[0] - back
+    q[0] += foot.position[0] - offset
     q[2] += foot.position[2]
     steps = [
-        (contacts + [left], (), True),
-        (contacts + [left], scene.bodies, True),
-        (contacts + [lifted], scene.bodies, False),
+        ([*contacts, left], (), True),
+        ([*contacts, left], scene.bodies, True),
+        ([*contacts, lifted], scene.bodies, False),
         (contacts, scene.bodies, True),
     ]
     for cs, bodies, required in steps:  # the lift only needs to move the foot clear
-        ik = solve_ik(robot, cs, c_far, q, bodies, max_iterations=300)
+        # the seed stage starts far from the stance: its reach pre-check would be meaningless
+        margin = 1.0 if not bodies else None
+        ik = solve_ik(robot, cs, c_far, q, bodies, max_iterations=300, reach_margin=margin)
         if required and not ik.converged:
-            raise PlannerError(f"no start posture for the balance stance: {ik.message}")
+            raise PlannerError(
+                f"no start posture for the balance stance ({len(cs)} contacts, "
+                f"{'with' if bodies else 'without'} bodies, CoM {offset:.3f} m behind the "
+                f"foot): {ik.message}"
+            )
         q = np.array(ik.q)
-    return scene, robot, contacts, q, c_far
+    return q
 
 
 def print_history(result: OptimizerResult, file=None) -> None:

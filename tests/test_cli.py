@@ -53,3 +53,13 @@ def test_bad_arguments_fail_cleanly(tmp_path):
         text=True,
     )
     assert r.returncode == 2 and "nope" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_balance_with_g1(tmp_path):
+    """G1 (33 kg) holds the same ladder with rails chosen for its size, verifiably."""
+    assert balance_main(["--robot", "g1", "--out", str(tmp_path), "--no-pictures"]) == 0
+    plan = load_plan(tmp_path / "plan.json")
+    s = plan.states[0]
+    assert plan.robot.name == "g1"
+    assert check_state(plan.robot, s.q, s.contacts, s.wrenches, s.tau).ok()
+    assert {c.label for c in s.contacts} == {"step1/right", "rail_right/8", "rail_left/8"}
