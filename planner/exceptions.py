@@ -14,40 +14,43 @@ class PlannerError(Exception):
     """Base class of every error raised by the planner."""
 
 
-class RobotNotFound(PlannerError, KeyError):
-    """An unknown robot name was asked for."""
+class NameNotFound(PlannerError, KeyError):
+    """A name was asked for that is not among the valid ones (which the message lists).
+
+    Attributes:
+        name: the unknown name.
+        valid: the valid names.
+    """
+
+    kind = "name"
 
     def __init__(self, name: str, valid: Iterable[str]):
         self.name = name
         self.valid = tuple(valid)
-        super().__init__(f"unknown robot {name!r}; valid robots: {', '.join(self.valid)}")
+        super().__init__(
+            f"unknown {self.kind} {name!r}; valid {self.kind}s: {', '.join(self.valid)}"
+        )
 
     def __str__(self) -> str:  # KeyError would quote the message
         return self.args[0]
 
 
-class LimbNotFound(PlannerError, KeyError):
+class RobotNotFound(NameNotFound):
+    """An unknown robot name was asked for."""
+
+    kind = "robot"
+
+
+class LimbNotFound(NameNotFound):
     """An unknown limb name was asked for."""
 
-    def __init__(self, name: str, valid: Iterable[str]):
-        self.name = name
-        self.valid = tuple(valid)
-        super().__init__(f"unknown limb {name!r}; valid limbs: {', '.join(self.valid)}")
-
-    def __str__(self) -> str:
-        return self.args[0]
+    kind = "limb"
 
 
-class FrameNotFound(PlannerError, KeyError):
-    """An unknown frame (URDF link or Pinocchio frame) was asked for."""
+class FrameNotFound(NameNotFound):
+    """An unknown frame (URDF link, Pinocchio frame or joint) was asked for."""
 
-    def __init__(self, name: str, valid: Iterable[str]):
-        self.name = name
-        self.valid = tuple(valid)
-        super().__init__(f"unknown frame {name!r}; valid frames: {', '.join(self.valid)}")
-
-    def __str__(self) -> str:
-        return self.args[0]
+    kind = "frame"
 
 
 class SolverNotFound(PlannerError, ValueError):
