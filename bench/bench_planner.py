@@ -1,0 +1,86 @@
+"""Benchmark of the motion sequencer with the greedy selector (paper, Section III-B/C).
+
+Plans every scene with Talos and prints, per run: success, states, backtracks, optimizer
+calls, total time, time per state, the reason it stopped, and the ratios to the paper's
+figures (step ladder 2 steps: 24 states / 52.4 s; vertical ladder 5 steps: 60 / 77.6 s; rock
+wall 1.5 m: 160 / 456 s; the paper gives no figure for the car entry). Failures are reported
+as they are.
+
+Run: ``.venv/bin/python bench/bench_planner.py [--rock-seeds 3] [--max-time 300]
+[--torque-scale X]`` (``--torque-scale`` overrides every scene's tau_max factor).
+"""
+
+from __future__ import annotations
+
+import argparse
+
+from planner.robot import load_robot
+from planner.sequencer import SequencerConfig, plan
+from scenes import make_scene
+
+#: The paper's (states, seconds) per scene.
+PAPER = {
+    "step_ladder": (24, 52.4),
+    "vertical_ladder": (60, 77.6),
+    "rock_wall": (160, 456.0),
+    "car_entry": None,
+}
+
+
+def run(name: str, params: dict, torque_scale: float | None, cfg: SequencerConfig) -> dict:
+    """Plan one scene; returns the table row."""
+    scene = make_scene(name, **params)
+    ts = torque_scale if torque_scale is not None else scene.planner.get("torque_scale", 0.4)
+    res = plan(scene, load_robot("talos", ts), config=cfg)
+    st = res.stats
+    paper = PAPER.get(name)
+    return {
+        "scene": name + (f" seed {params['seed']}" if "seed" in params else ""),
+        "tau_scale": ts,
+        "success": res.success,
+        "states": st.states,
+        "generated": st.states_generated,
+        "backtracks": st.backtracks,
+        "opt_calls": st.optimizer_calls,
+        "time_s": st.time_s,
+        "s_per_state": st.time_s / max(st.states_generated, 1),
+        "states_ratio": st.states / paper[0] if paper else float("nan"),
+        "time_ratio": st.time_s / paper[1] if paper else float("nan"),
+        "moved": " ".join(
+            f"{t.limb[:1]}{t.limb.split('_')[1][0]}:{t.candidate}" for t in st.transitions
+        ),
+        "reason": res.reason,
+    }
+
+
+def main(argv=None) -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--rock-seeds", type=int, default=2, help="rock walls with seeds 0..k-1")
+    ap.add_argument("--max-time", type=float, default=300.0, help="budget per scene [s]")
+    ap.add_argument("--torque-scale", type=float, default=None)
+    ap.add_argument("--scenes", nargs="*", default=list(PAPER))
+    args = ap.parse_args(argv)
+    cfg = SequencerConfig(max_time=args.max_time)
+    runs = []
+    for name in args.scenes:
+        if name == "rock_wall":
+            runs += [(name, {"seed": k}) for k in range(args.rock_seeds)]
+        else:
+            runs.append((name, {}))
+    rows = []
+    for name, params in runs:
+        row = run(name, params, args.torque_scale, cfg)
+        rows.append(row)
+        print(
+            f"{row['scene']:<18} tau x{row['tau_scale']:<4} ok={row['success']!s:<5} "
+            f"states={row['states']:>3} (generated {row['generated']:>3}) "
+            f"backtracks={row['backtracks']:>3} opt_calls={row['opt_calls']:>4} "
+            f"time={row['time_s']:7.1f}s ({row['s_per_state']:.2f} s/state) "
+            f"vs paper: states x{row['states_ratio']:.2f} time x{row['time_ratio']:.2f}",
+            flush=True,
+        )
+        print(f"    moved: {row['moved'] or '-'}\n    stop: {row['reason']}", flush=True)
+
+
+if __name__ == "__main__":
+    main()

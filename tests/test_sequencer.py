@@ -1,0 +1,127 @@
+"""Tests of the motion sequencer (paper, Section III-B): states, consistency, no-plan ends."""
+
+from __future__ import annotations
+
+import itertools
+import time
+
+import numpy as np
+import pytest
+
+from planner.plan_io import load_plan, save_plan
+from planner.robot import LIMBS, load_robot
+from planner.sequencer import PlanResult, SequencerConfig, plan
+from planner.verify import check_state
+from scenes import Scene, make_scene
+
+
+@pytest.fixture(scope="module")
+def ladder_run() -> tuple[Scene, PlanResult]:
+    """The step ladder with tau_max = 1.0 x URDF effort.
+
+    At the scene's 0.4 no zero-wrench hand reach is feasible for Talos (measured: free arm's
+    shoulder roll and elbow at 1.3-2.9 x their limits), so the run would stop at once.
+    """
+    scene = make_scene("step_ladder")
+    robot = load_robot("talos", 1.0)
+    cfg = SequencerConfig(max_backtracks=6, max_time=60.0)
+    return scene, plan(scene, robot, config=cfg)
+
+
+def _same_pose(a, b) -> bool:
+    return np.array_equal(a.position, b.position) and np.array_equal(a.rotation, b.rotation)
+
+
+def test_every_state_passes_the_independent_checks(ladder_run):
+    """Every state of the (partial) plan passes check_state(...).ok() (RNEA, limits, poses)."""
+    _, res = ladder_run
+    p = res.partial
+    assert p is not None and len(p.states) >= 4, res.reason
+    for s in p.states:
+        assert check_state(p.robot, s.q, s.contacts, s.wrenches, s.tau).ok(), s
+
+
+def test_phases_and_consecutive_states_are_consistent(ladder_run):
+    """remove lacks the limb, reach adds it with zero wrench, other contacts never move."""
+    _, res = ladder_run
+    states = res.partial.states
+    assert states[0].phase == "initial"
+    assert [s.phase for s in states[1:]] == ["remove", "reach", "suspend"] * (
+        (len(states) - 1) // 3
+    )
+    for prev, s in itertools.pairwise(states):
+        if s.phase == "remove":
+            assert s.contact(s.target_limb) is None
+        if s.phase == "reach":
+            new = s.contact(s.target_limb)
+            assert new is not None
+            i = [c.limb for c in s.contacts].index(s.target_limb)
+            assert np.all(s.wrenches[i] == 0.0)
+            left = states[states.index(s) - 2].contact(s.target_limb)
+            assert left is None or left.label != new.label  # never back onto the same place
+        if s.phase == "suspend":
+            assert {c.limb for c in s.contacts} == {c.limb for c in prev.contacts}
+        for c in s.contacts:
+            old = prev.contact(c.limb)
+            if c.limb != s.target_limb or s.phase == "suspend":
+                assert old is not None and _same_pose(old, c), (prev, s, c.limb)
+    recs = res.stats.transitions
+    assert [r.limb for r in recs] == [s.target_limb for s in states[1::3]]
+    assert res.stats.states == len(states)
+
+
+def test_transitions_follow_the_limb_order(ladder_run):
+    """Committed transitions start with the right hand and advance cyclically in LIMBS order."""
+    _, res = ladder_run
+    idx = [LIMBS.index(r.limb) for r in res.stats.transitions]
+    assert idx and idx[0] == 0
+    assert all((b - a) % len(LIMBS) != 0 for a, b in itertools.pairwise(idx))
+
+
+def test_plan_file_round_trip(ladder_run, tmp_path):
+    """A sequencer plan saved as brlv-plan/1 loads back with the same states."""
+    _, res = ladder_run
+    p = res.partial
+    path = save_plan(p, tmp_path / "plan.json")
+    back = load_plan(path)
+    assert len(back.states) == len(p.states)
+    for a, b in zip(p.states, back.states, strict=True):
+        assert a.phase == b.phase and a.target_limb == b.target_limb
+        np.testing.assert_allclose(a.q, b.q)
+        np.testing.assert_allclose(a.wrenches, b.wrenches)
+        assert [c.label for c in a.contacts] == [c.label for c in b.contacts]
+    assert back.stats["backtracks"] == res.stats.backtracks
+
+
+def _no_candidate_scene() -> Scene:
+    base = make_scene("step_ladder")
+    return Scene(
+        name="no_candidates",
+        bodies=base.bodies,
+        candidates=tuple(base.stance("start").values()),
+        stances={"start": dict(base.stances["start"])},
+        target_direction=base.target_direction,
+        goal={"height": 0.4},
+        planner=dict(base.planner),
+    ).validate()
+
+
+def test_candidate_less_scene_ends_quickly_without_a_plan():
+    """A scene with nothing to reach ends with success=False, a reason and stats."""
+    scene = _no_candidate_scene()
+    t0 = time.perf_counter()
+    res = plan(scene, load_robot("talos", 0.4))
+    assert time.perf_counter() - t0 < 20.0
+    assert not res.success and res.plan is None
+    assert "no limb has a useful candidate" in res.reason
+    assert res.stats.states == 1 and res.stats.backtracks == 0
+
+
+def test_budget_ends_an_unreachable_goal():
+    """flat_floor with a 1 m goal and a small state budget ends with a budget reason."""
+    scene = make_scene("flat_floor")
+    cfg = SequencerConfig(goal_height=1.0, max_states=6, max_time=30.0)
+    res = plan(scene, load_robot("talos", 0.4), config=cfg)
+    assert not res.success and res.plan is None
+    assert res.reason
+    assert res.stats.states_generated <= 7
