@@ -1,0 +1,1103 @@
+"""Key pose connection (paper, Section IV): swing and CoM trajectories, whole-body IK, timing.
+
+Geometry (IV-A). A transition between two key poses (:class:`~planner.state.RobotState`) moves
+at most one *swing limb*, the limb whose contact exists in the end state but not (at the same
+pose) in the start state. Its contact frame follows a :class:`SwingPath`: a cubic spline in a
+path parameter ``sigma`` through
+
+    start -> via 1 -> via 2 -> approach -> end,
+
+with the two via points on the straight line from the start to the approach point, split in 3
+(the paper splits the line start-end; going to the approach point keeps the via points above
+the target surface). The approach point lies ``approach_distance`` (5 cm) off the target
+surface along its normal; if the limb there comes closer than ``margin / 2`` to another body
+(Talos's ankle under the next tread of the step ladder), the point slides parallel to the
+target surface, along the tangential part of the collision normal, until clear. A via point
+whose limb shapes (the convex hulls of the limb's distal links, placed as at the start
+configuration relative to the contact frame) come closer than
+``margin`` to a scene body is pushed along the collision normal, away from the body, until
+clear. As an addition to the paper, the spline between the points is also sampled, and a
+sample before the approach point closer than ``margin / 2`` pushes its nearest via point the
+same way (a few rounds; the landing segment is not checked, its ends are fixed):
+on the step ladder the straight line passes the tread edges. Near the target body (or the
+start body) a point is pushed along that surface's normal, i.e. away from the plane of the
+contact surface, rather than along the collision normal of the nearest feature: at a tread's
+front edge that normal points back and down and never clears it. The spline leaves the start along
+the start surface normal and lands along the target normal (clamped end tangents). The
+orientation goes from the start to the end orientation by a slerp driven by a quintic
+smoothstep of ``sigma / sigma_approach``: the limb is aligned with the target from the
+approach point on.
+
+The horizontal CoM moves on the straight line between the key poses' CoMs, linear in
+``sigma``. Time enters only through ``sigma = phase(s)``, ``s = t / T``, with the quintic
+``phase(s) = 10 s^3 - 15 s^4 + 6 s^5``: velocities and accelerations of the swing frame, of the
+CoM and of every joint are exactly zero at both ends, and the start and end poses are kept.
+
+Whole-body motion. :func:`connect` solves the IK (:func:`planner.ik.solve_ik`, collision-free)
+at ``samples`` values of ``sigma``: the support contacts fixed, the swing frame on its path and
+the CoM horizontally on its line, warm-started sample to sample. A forward pass from the start
+configuration does not end exactly on the end key pose (redundancy); the remaining difference
+is spread over the path with a smoothstep and every sample is polished by the IK again, so the
+joint path starts at the start key pose and ends at the end key pose. The samples are joined by
+a cubic spline in the tangent space at the start configuration (``pin.difference``).
+
+Timing (IV-B). For a duration ``T`` [s], :func:`time_trajectory` samples ``q(t)``, ``dq``,
+``ddq`` (Pinocchio velocity coordinates, free-flyer twist in the base's LOCAL frame) and
+distributes contact wrenches with the BRLV wrench QP generalised to dynamics
+(:func:`build_dynamic_wrench_qp`): the equality is the floating-base rows of
+
+    M(q) ddq + h(q, dq) - J^T F = S^T tau      (``rnea(q, dq, ddq) - J^T F``)
+
+instead of ``g(q) - J^T F``. A contact being released (present in the start state, absent in
+the end state) or loaded (the new contact of a ``reach`` state, which carries zero wrench)
+has its normalised wrench bounded by ``1 - sigma`` or ``sigma``, so the load is handed over
+smoothly and the end samples reproduce the key poses' static distributions. Two limits
+decide feasibility:
+
+* instantaneous: ``|tau_j(t)| <= tau_max_j`` at every sample;
+* average: ``|avg_3s(tau_j)(t)| <= 0.7 tau_max_j`` where ``avg_3s`` is the mean over the
+  trailing window ``[t - 3 s, t]``.
+
+Average over a motion shorter than the window: the torque signal is extended by static holds
+of ``hold`` seconds before (the start key pose's torques) and after (the end key pose's), and
+only windows lying completely inside the extended signal are evaluated; when the extended
+signal is shorter than the window, its whole mean is the single average. With the default
+``hold = 0`` a motion shorter than 3 s is judged by its mean torque, a longer one by its worst
+3 s stretch. :func:`timing_window` sweeps ``T``, refines the boundaries by bisection and returns
+the feasible window ``[T_min, T_max]``.
+"""
+
+from __future__ import annotations
+
+import time
+import warnings
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import coal
+import numpy as np
+import pinocchio as pin
+import qpsolvers
+from scipy.interpolate import CubicSpline
+
+from planner.brlv import compute_brlv
+from planner.collision import _body_shape, _request, robot_shapes
+from planner.contact import ContactState
+from planner.exceptions import InfeasibleStance, InvalidInput, PlannerError
+from planner.ik import solve_ik
+from planner.robot import GRAVITY, Robot
+from planner.state import RobotState
+from planner.statics import EQ_TOL, INEQ_TOL, WrenchQP, WrenchSolution, check_solver
+
+#: Length of the moving-average window of the average torque limit [s] (paper: 3 s).
+AVERAGE_WINDOW = 3.0
+#: Average limit as a fraction of tau_max (paper: 0.7).
+AVERAGE_RATIO = 0.7
+#: Path parameters of the via points and of the approach point (authors: ~0.65 and 0.8).
+VIA_KNOTS = (0.3, 0.6)
+APPROACH_KNOT = 0.8
+#: Tolerance on the normalised torque peaks (QP round-off at an active torque bound) [-].
+LIMIT_TOL = 1e-6
+
+
+def _ro(a, dtype=float) -> np.ndarray:
+    arr = np.array(a, dtype=dtype)
+    arr.setflags(write=False)
+    return arr
+
+
+# -- time law ---------------------------------------------------------------------------------
+def phase(s: np.ndarray | float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Quintic time law ``sigma(s) = 10 s^3 - 15 s^4 + 6 s^5`` on ``s`` in [0, 1].
+
+    Returns:
+        ``(sigma, dsigma/ds, d2sigma/ds2)``, each of the shape of ``s``; the derivatives are
+        zero at ``s = 0`` and ``s = 1``.
+    """
+    s = np.clip(np.asarray(s, dtype=float), 0.0, 1.0)
+    return (
+        s**3 * (10 - 15 * s + 6 * s**2),
+        30 * s**2 * (1 - s) ** 2,
+        60 * s * (1 - s) * (1 - 2 * s),
+    )
+
+
+def _smoothstep(u: np.ndarray | float) -> np.ndarray:
+    return phase(u)[0]
+
+
+# -- swing path -------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class SwingPath:
+    """Path of a swing limb's contact frame, world frame, in the path parameter ``sigma``.
+
+    Attributes:
+        limb: the swing limb.
+        knots: path parameters of ``points``, shape (5,): start, via 1, via 2, approach, end.
+        points: start, via 1, via 2, approach and end positions [m], world, shape (5, 3).
+        rotation_start: contact frame orientation at the start, shape (3, 3), world.
+        rotation_end: orientation at the end (the target contact's), shape (3, 3), world.
+        via_clearance: distance [m] of the limb's distal shapes to the nearest body at each
+            via point (after pushing).
+        pushes: how many times the via points were pushed away from a body.
+    """
+
+    limb: str
+    knots: np.ndarray
+    points: np.ndarray
+    rotation_start: np.ndarray
+    rotation_end: np.ndarray
+    via_clearance: tuple[float, float]
+    pushes: int
+    _spline: CubicSpline = field(repr=False, compare=False)
+
+    @property
+    def approach_point(self) -> np.ndarray:
+        """The approach point [m], world."""
+        return self.points[3]
+
+    def position(self, sigma: np.ndarray | float) -> np.ndarray:
+        """Contact frame origin [m], world, at path parameter(s) ``sigma`` in [0, 1]."""
+        return self._spline(np.clip(sigma, 0.0, 1.0))
+
+    def rotation(self, sigma: float) -> np.ndarray:
+        """Contact frame orientation at ``sigma``: slerp reaching the end at the approach."""
+        u = float(_smoothstep(min(max(sigma, 0.0) / self.knots[3], 1.0)))
+        w = pin.log3(self.rotation_start.T @ self.rotation_end)
+        return self.rotation_start @ pin.exp3(u * w)
+
+    def pose(self, s: float) -> tuple[np.ndarray, np.ndarray]:
+        """``(position [m], rotation)`` at normalised time ``s`` in [0, 1] (through ``phase``)."""
+        sigma = float(phase(s)[0])
+        return self.position(sigma), self.rotation(sigma)
+
+
+class _LimbShapes:
+    """The distal convex shapes of a limb, rigidly attached to its contact frame."""
+
+    def __init__(self, robot: Robot, limb: str, q: np.ndarray, bodies: Sequence):
+        shp = robot_shapes(robot)
+        m = robot.model
+        d = m.createData()
+        pin.framesForwardKinematics(m, d, q)
+        oMc = d.oMf[robot.limb(limb).frame_id]
+        idx = np.flatnonzero(shp.distal[limb])
+        self.shapes = [shp.shapes[i] for i in idx]
+        self.cMs = [oMc.actInv(d.oMi[int(shp.joints[i])] * shp.placements[i]) for i in idx]
+        self.bodies = tuple(bodies)
+        self.bshapes = [_body_shape(b) for b in self.bodies]
+        self.btf = [coal.Transform3s(b.rotation, b.position) for b in self.bodies]
+        self.req = _request()
+
+    def clearance(self, position, rotation, skip: Sequence[int] = ()):
+        """``(distance [m], unit direction away from the nearest body, body index)``."""
+        oMc = pin.SE3(rotation, np.asarray(position, dtype=float))
+        best = (np.inf, np.zeros(3), -1)
+        res = coal.DistanceResult()
+        for s, cMs in zip(self.shapes, self.cMs, strict=True):
+            oMs = oMc * cMs
+            tf = coal.Transform3s(oMs.rotation, oMs.translation)
+            for b, (bs, btf) in enumerate(zip(self.bshapes, self.btf, strict=True)):
+                if b in skip:
+                    continue
+                res.clear()
+                dist = coal.distance(s, tf, bs, btf, self.req, res)
+                if dist < best[0]:
+                    best = (float(dist), -np.array(res.normal), b)
+        return best
+
+
+def _touching(shapes: _LimbShapes, position, rotation, tol: float = 0.01) -> list[int]:
+    out = []
+    for b in range(len(shapes.bodies)):
+        others = [i for i in range(len(shapes.bodies)) if i != b]
+        if shapes.clearance(position, rotation, others)[0] < tol:
+            out.append(b)
+    return out
+
+
+def swing_path(
+    robot: Robot,
+    limb: str,
+    q_start: np.ndarray,
+    target: ContactState,
+    bodies: Sequence = (),
+    *,
+    approach_distance: float = 0.05,
+    margin: float = 0.03,
+    max_pushes: int = 40,
+    check_samples: int = 40,
+) -> SwingPath:
+    """Collision-free swing path of ``limb`` from its pose at ``q_start`` to ``target``.
+
+    Args:
+        robot: robot profile.
+        limb: the swing limb.
+        q_start: start configuration (nq,); gives the start pose and the limb's shapes.
+        target: the contact to reach (world pose; its z axis is the surface normal).
+        bodies: scene bodies to keep clear of.
+        approach_distance: offset [m] of the approach point along the target normal (5 cm).
+        margin: clearance [m] the via points keep to the bodies.
+        max_pushes: cap on the number of pushes.
+        check_samples: samples of the spline checked between the points.
+    """
+    q_start = robot.check_configuration(q_start, "q_start")
+    m = robot.model
+    d = m.createData()
+    pin.framesForwardKinematics(m, d, q_start)
+    oMs = d.oMf[robot.limb(limb).frame_id]
+    p0, R0 = oMs.translation.copy(), oMs.rotation.copy()
+    p3 = target.position + approach_distance * target.normal
+    p4 = np.array(target.position)
+    via = [p0 + (p3 - p0) * k / 3.0 for k in (1, 2)]
+    knots = np.array([0.0, *VIA_KNOTS, APPROACH_KNOT, 1.0])
+    shapes = _LimbShapes(robot, limb, q_start, bodies)
+    start_bodies = _touching(shapes, p0, R0)
+    end_bodies = _touching(shapes, p4, target.rotation)
+    length = float(np.linalg.norm(p3 - p0) + approach_distance)
+
+    def spline(pts):
+        return CubicSpline(
+            knots, np.array(pts), bc_type=((1, R0[:, 2] * length), (1, -target.normal * length))
+        )
+
+    def rot(sigma):
+        u = float(_smoothstep(min(sigma / knots[3], 1.0)))
+        return R0 @ pin.exp3(u * pin.log3(R0.T @ target.rotation))
+
+    def away(n, b):
+        if b in end_bodies:  # near the target body: rise along its normal (over its edge)
+            return np.array(target.normal)
+        if b in start_bodies:
+            return R0[:, 2]
+        return n
+
+    pushes = 0
+    nt = np.array(target.normal)
+    for _ in range(max_pushes):  # approach pose near another body: slide parallel to the surface
+        dist, n, b = shapes.clearance(p3, target.rotation, end_bodies)
+        if dist >= 0.5 * margin:
+            break
+        tangential = n - (n @ nt) * nt
+        if np.linalg.norm(tangential) < 1e-6:
+            break
+        p3 = p3 + tangential / np.linalg.norm(tangential) * (0.5 * margin - dist + 0.005)
+        pushes += 1
+    via = [p0 + (p3 - p0) * k / 3.0 for k in (1, 2)]
+    for _ in range(max_pushes):  # the paper's rule: push colliding via points along the normal
+        moved = False
+        for i in range(2):
+            dist, n, b = shapes.clearance(via[i], rot(knots[1 + i]))
+            if dist < margin:
+                via[i] = via[i] + away(n, b) * (margin - dist + 0.005)
+                pushes += 1
+                moved = True
+        if moved:
+            continue
+        # addition: samples of the spline between the points
+        sp = spline([p0, *via, p3, p4])
+        worst = None
+        for sigma in np.linspace(0.0, knots[3], check_samples + 1)[1:-1]:
+            skip = (start_bodies if sigma < knots[1] else []) + (
+                end_bodies if sigma > knots[2] else []
+            )
+            dist, n, b = shapes.clearance(sp(sigma), rot(sigma), skip)
+            n = away(n, b)
+            if dist < 0.5 * margin and (worst is None or dist < worst[0]):
+                worst = (dist, n, sigma)
+        if worst is None:
+            break
+        dist, n, sigma = worst
+        i = 0 if abs(sigma - knots[1]) < abs(sigma - knots[2]) else 1
+        via[i] = via[i] + n * (margin - dist + 0.005)
+        pushes += 1
+    pts = np.array([p0, *via, p3, p4])
+    clear = tuple(float(shapes.clearance(via[i], rot(knots[1 + i]))[0]) for i in range(2))
+    return SwingPath(
+        limb, _ro(knots), _ro(pts), _ro(R0), _ro(target.rotation), clear, pushes, spline(pts)
+    )
+
+
+# -- whole-body path --------------------------------------------------------------------------
+def _same_pose(a: ContactState, b: ContactState, tol: float = 1e-6) -> bool:
+    return bool(
+        np.allclose(a.position, b.position, atol=tol)
+        and np.allclose(a.rotation, b.rotation, atol=tol)
+    )
+
+
+def _loaded(state: RobotState, limb: str) -> bool:
+    """The limb's contact carries load in ``state`` (a reach state's new contact does not)."""
+    if state.contact(limb) is None:
+        return False
+    return not (state.phase == "reach" and state.target_limb == limb)
+
+
+@dataclass(frozen=True)
+class MotionPath:
+    """The whole-body path of a transition, before timing.
+
+    Attributes:
+        start, end: the key poses connected.
+        contacts: contacts held during the motion (the swing limb excluded), in wrench order.
+        load_start, load_end: per contact, whether it carries load at the start / end
+            (its wrench bound goes linearly in ``sigma`` from one to the other).
+        swing: the swing limb's path, or ``None`` (a remove or suspend transition).
+        sigma: path parameters of the IK samples, shape (K,).
+        q_samples: IK configurations at ``sigma``, shape (K, nq); first = start.q, last = end.q.
+        com_start, com_end: CoM targets [m], world (only x and y are tracked).
+        max_contact_error: largest contact position error [m] of the IK samples (support and
+            swing tasks).
+        max_com_error: largest horizontal CoM error [m] of the IK samples.
+        min_clearance: smallest IK clearance [m] to the bodies and to the robot itself.
+        ik_converged: fraction of the IK samples that converged.
+        build_time: wall time [s] of :func:`connect`.
+    """
+
+    start: RobotState
+    end: RobotState
+    contacts: tuple[ContactState, ...]
+    load_start: tuple[bool, ...]
+    load_end: tuple[bool, ...]
+    swing: SwingPath | None
+    sigma: np.ndarray
+    q_samples: np.ndarray
+    com_start: np.ndarray
+    com_end: np.ndarray
+    max_contact_error: float
+    max_com_error: float
+    min_clearance: float
+    ik_converged: float
+    build_time: float
+    _spline: CubicSpline = field(repr=False, compare=False)
+
+    @property
+    def swing_limb(self) -> str | None:
+        return None if self.swing is None else self.swing.limb
+
+    def q(self, sigma: float) -> np.ndarray:
+        """Configuration (nq,) at path parameter ``sigma`` in [0, 1]."""
+        v = self._spline(float(np.clip(sigma, 0.0, 1.0)))
+        return pin.integrate(self.start_model, np.asarray(self.start.q), v)
+
+    @property
+    def start_model(self):
+        return self._model
+
+    def derivatives(self, sigma: float, h: float = 1e-3) -> tuple[np.ndarray, np.ndarray]:
+        """``dq/dsigma`` and ``d2q/dsigma2`` (nv,) by central differences of the spline."""
+        m = self._model
+
+        def vel(x):
+            return pin.difference(m, self.q(x - h), self.q(x + h)) / (2 * h)
+
+        v = vel(sigma)
+        a = (vel(sigma + h) - vel(sigma - h)) / (2 * h)
+        return v, a
+
+    def wrench_bounds(self, sigma: float) -> np.ndarray:
+        """Bound on each contact's normalised wrench at ``sigma``, shape (k,) in [0, 1]."""
+        a = np.array(self.load_start, dtype=float)
+        b = np.array(self.load_end, dtype=float)
+        return (1.0 - sigma) * a + sigma * b
+
+    _model: object = field(default=None, repr=False, compare=False)
+
+
+def connect(
+    robot: Robot,
+    start: RobotState,
+    end: RobotState,
+    bodies: Sequence = (),
+    *,
+    samples: int = 21,
+    approach_distance: float = 0.05,
+    margin: float = 0.03,
+    ik_iterations: int = 60,
+) -> MotionPath:
+    """Whole-body path from key pose ``start`` to key pose ``end`` (module docstring).
+
+    Args:
+        robot: robot profile.
+        start, end: consecutive key poses of a plan.
+        bodies: scene bodies (collision-free IK, via points).
+        samples: number of IK samples along the path (>= 3).
+        approach_distance: stand-off [m] of the swing limb's approach point (5 cm).
+        margin: clearance [m] kept by the swing path's via points.
+        ik_iterations: IK iteration cap per sample.
+
+    Raises:
+        InvalidInput: the two states move more than one limb, or ``samples < 3``.
+    """
+    t0 = time.perf_counter()
+    if samples < 3:
+        raise InvalidInput("samples", samples, "need at least 3 samples")
+    moved = [
+        c.limb
+        for c in end.contacts
+        if start.contact(c.limb) is None or not _same_pose(start.contact(c.limb), c)
+    ]
+    if len(moved) > 1:
+        raise InvalidInput("end", moved, "a transition moves one limb at most")
+    swing_limb = moved[0] if moved else None
+    limbs = [c.limb for c in start.contacts] + [
+        c.limb for c in end.contacts if start.contact(c.limb) is None
+    ]
+    contacts = tuple(start.contact(lb) or end.contact(lb) for lb in limbs if lb != swing_limb)
+    load_start = tuple(_loaded(start, c.limb) for c in contacts)
+    load_end = tuple(_loaded(end, c.limb) for c in contacts)
+    swing = None
+    if swing_limb is not None:
+        swing = swing_path(
+            robot,
+            swing_limb,
+            start.q,
+            end.contact(swing_limb),
+            bodies,
+            approach_distance=approach_distance,
+            margin=margin,
+        )
+    m = robot.model
+    c0, c1 = np.array(start.com), np.array(end.com)
+    sig = np.linspace(0.0, 1.0, samples)
+
+    def tasks(x):
+        cs = list(contacts)
+        if swing is not None:
+            lim = end.contact(swing.limb).limits
+            cs.append(ContactState(swing.limb, swing.position(x), swing.rotation(x), lim))
+        return cs, c0 + (c1 - c0) * x
+
+    def solve(x, q_init):
+        cs, com = tasks(x)
+        return solve_ik(robot, cs, com, q_init, bodies, max_iterations=ik_iterations)
+
+    # forward pass
+    qs = [np.array(start.q)]
+    for x in sig[1:]:
+        qs.append(np.array(solve(x, qs[-1]).q))
+    # spread the remaining difference to the end key pose, then polish
+    delta = pin.difference(m, qs[-1], np.asarray(end.q))
+    errs, com_errs, clear, conv = [], [], [], 0
+    out = []
+    for k, x in enumerate(sig):
+        if k == 0:
+            out.append(np.array(start.q))
+        elif k == samples - 1:
+            out.append(np.array(end.q))
+        else:
+            q_blend = pin.integrate(m, qs[k], float(_smoothstep(x)) * delta)
+            ik = solve(x, q_blend)
+            out.append(np.array(ik.q))
+            errs.append(max(e[0] for e in ik.contact_errors.values()))
+            com_errs.append(ik.com_error)
+            clear.append(ik.min_clearance)
+            conv += int(ik.converged)
+    qs = np.array(out)
+    v = np.array([pin.difference(m, qs[0], q) for q in qs])
+    sp = CubicSpline(sig, v, axis=0)
+    qs.setflags(write=False)
+    return MotionPath(
+        start=start,
+        end=end,
+        contacts=contacts,
+        load_start=load_start,
+        load_end=load_end,
+        swing=swing,
+        sigma=_ro(sig),
+        q_samples=qs,
+        com_start=_ro(c0),
+        com_end=_ro(c1),
+        max_contact_error=float(max(errs, default=0.0)),
+        max_com_error=float(max(com_errs, default=0.0)),
+        min_clearance=float(min(clear, default=np.inf)),
+        ik_converged=conv / max(samples - 2, 1),
+        build_time=time.perf_counter() - t0,
+        _spline=sp,
+        _model=m,
+    )
+
+
+# -- dynamic wrench QP ------------------------------------------------------------------------
+def build_dynamic_wrench_qp(
+    robot: Robot,
+    q: np.ndarray,
+    dq: np.ndarray,
+    ddq: np.ndarray,
+    contacts: Sequence[ContactState],
+    *,
+    torque_weight: float = 1.0,
+    torque_limits: bool = True,
+    wrench_bounds: np.ndarray | None = None,
+    data=None,
+) -> WrenchQP:
+    """The BRLV wrench QP of :mod:`planner.statics` with the equation of motion as equality.
+
+    ``g(q)`` is replaced by the inverse dynamics ``b = rnea(q, dq, ddq) = M ddq + h`` [N, N m]
+    (Pinocchio, gravity included): the floating-base rows require ``b_base = J_base^T F`` and
+    the actuated torques are ``tau = b_act - J_act^T F``. With ``dq = ddq = 0`` the problem is
+    exactly :func:`planner.statics.build_wrench_qp`'s.
+
+    Args:
+        robot: robot profile.
+        q: configuration (nq,).
+        dq: velocity (nv,) (free-flyer twist in the base's LOCAL frame, joint rates [rad/s]).
+        ddq: acceleration (nv,), same coordinates.
+        contacts: contacts (wrench order), each wrench in its contact frame.
+        torque_weight: weight of the normalised torques in the objective.
+        torque_limits: include ``|tau| <= tau_max`` and ``|F / F_max| <= 1``.
+        wrench_bounds: optional per-contact bound ``u_i`` in [0, 1], shape (k,):
+            ``|F_i / F_max_i| <= u_i`` (always applied when given, also without torque limits).
+        data: optional Pinocchio data.
+    """
+    q = robot.check_configuration(q)
+    model = robot.model
+    data = data if data is not None else model.createData()
+    k = len(contacts)
+    if k == 0:
+        raise InvalidInput("contacts", contacts, "at least one contact is needed")
+    pin.computeJointJacobians(model, data, q)
+    pin.updateFramePlacements(model, data)
+    J = np.array(
+        [
+            pin.getFrameJacobian(model, data, robot.limb(c.limb).frame_id, pin.LOCAL)
+            for c in contacts
+        ]
+    )
+    b = pin.rnea(model, data, q, np.asarray(dq, float), np.asarray(ddq, float)).copy()
+    JT = J.transpose(2, 0, 1).reshape(model.nv, 6 * k)
+    f_max = np.concatenate([c.limits.f_max() for c in contacts])
+    D = JT * f_max
+    w = 1.0 / robot.tau_max
+    Dt = D[6:] * w[:, None]
+    P = 2.0 * (np.eye(6 * k) + torque_weight * Dt.T @ Dt)
+    qv = -2.0 * torque_weight * Dt.T @ (b[6:] * w)
+    G_blocks, h_blocks = [], []
+    for i, c in enumerate(contacts):
+        C, d = c.limits.inequalities()
+        Ci = np.zeros((C.shape[0], 6 * k))
+        Ci[:, 6 * i : 6 * i + 6] = C * c.limits.f_max()
+        s = np.linalg.norm(Ci, axis=1)
+        G_blocks.append(Ci / s[:, None])
+        h_blocks.append(d / s)
+    ub = np.full(6 * k, np.inf)
+    if torque_limits:
+        loaded = np.any(np.abs(Dt) > 1e-12, axis=1)
+        G_blocks += [-Dt[loaded], Dt[loaded]]
+        h_blocks += [1.0 - (b[6:] * w)[loaded], 1.0 + (b[6:] * w)[loaded]]
+        ub[:] = 1.0
+    if wrench_bounds is not None:  # without torque limits only the hand-over bounds (< 1)
+        u = np.clip(np.asarray(wrench_bounds, dtype=float), 0.0, 1.0)
+        if not torque_limits:
+            u = np.where(u < 1.0 - 1e-9, u, np.inf)
+        ub = np.minimum(ub, np.repeat(u, 6))
+    has_box = np.all(np.isfinite(ub))
+    if not has_box and np.any(np.isfinite(ub)):
+        ub = np.where(np.isfinite(ub), ub, 1e6)  # solvers want finite boxes
+        has_box = True
+    scale_eq = 1.0 / (robot.mass * GRAVITY)
+    problem = qpsolvers.Problem(
+        P=P,
+        q=qv,
+        G=np.vstack(G_blocks),
+        h=np.concatenate(h_blocks),
+        A=D[:6] * scale_eq,
+        b=b[:6] * scale_eq,
+        lb=-ub if has_box else None,
+        ub=ub if has_box else None,
+    )
+    return WrenchQP(problem, f_max, b[:6], JT[:6], b[6:], JT[6:], tuple(contacts), torque_limits, J)
+
+
+def _solve_checked(qp: WrenchQP, solver: str, robot: Robot):
+    t0 = time.perf_counter()
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            sol = qpsolvers.solve_problem(qp.problem, solver=solver)
+        x = sol.x if sol.found else None
+    except Exception:  # a backend failure is a failed solve
+        x = None
+    dt = time.perf_counter() - t0
+    if x is None or not np.all(np.isfinite(x)):
+        return None, np.inf, np.inf, dt
+    F = x * qp.f_max
+    eq = float(np.max(np.abs(qp.A_base @ F - qp.g_base)))
+    pr = qp.problem
+    viol = float(np.max(pr.G @ x - pr.h))
+    if pr.lb is not None:
+        viol = max(viol, float(np.max(pr.lb - x)), float(np.max(x - pr.ub)))
+    ok = eq <= EQ_TOL * robot.mass * GRAVITY and viol <= INEQ_TOL
+    return (x if ok else None), eq, viol, dt
+
+
+def dynamic_wrenches(
+    robot: Robot,
+    q: np.ndarray,
+    dq: np.ndarray,
+    ddq: np.ndarray,
+    contacts: Sequence[ContactState],
+    solver: str = "daqp",
+    *,
+    wrench_bounds: np.ndarray | None = None,
+    torque_weight: float = 1.0,
+    data=None,
+) -> WrenchSolution:
+    """Contact wrenches and joint torques of a moving robot, minimising the BRLV norm.
+
+    Solves :func:`build_dynamic_wrench_qp`; when the torque limits make it infeasible, the
+    relaxed problem (equation of motion and contact limits only) gives ``relaxed=True`` and
+    torques that show by how much the limits are exceeded.
+
+    Raises:
+        InfeasibleStance: no wrenches within the contact limits produce the motion.
+    """
+    check_solver(solver)
+    kw = dict(torque_weight=torque_weight, wrench_bounds=wrench_bounds, data=data)
+    qp = build_dynamic_wrench_qp(robot, q, dq, ddq, contacts, torque_limits=True, **kw)
+    x, eq, viol, t = _solve_checked(qp, solver, robot)
+    relaxed = False
+    if x is None:
+        qp = build_dynamic_wrench_qp(robot, q, dq, ddq, contacts, torque_limits=False, **kw)
+        x, eq, viol, t2 = _solve_checked(qp, solver, robot)
+        t += t2
+        relaxed = True
+        if x is None:
+            raise InfeasibleStance(
+                f"no contact wrenches within the contact limits produce this motion (solver "
+                f"{solver}, eq residual {eq:.3g} N, violation {viol:.3g})",
+                qp.problem,
+                None,
+            )
+    F = x * qp.f_max
+    tau = qp.g_act - qp.JT_act @ F
+    brlv = compute_brlv(robot, tau, contacts, F.reshape(-1, 6))
+    feasible = (not relaxed) and brlv.feasible(tol=INEQ_TOL)
+    wrenches = F.reshape(-1, 6)
+    wrenches.setflags(write=False)
+    tau.setflags(write=False)
+    return WrenchSolution(wrenches, tau, brlv, feasible, relaxed, solver, eq, viol, t, qp)
+
+
+# -- timed trajectory -------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Trajectory:
+    """A timed whole-body trajectory with its inverse dynamics.
+
+    Attributes:
+        duration: motion time T [s].
+        times: sample times [s], shape (N,), from 0 to T.
+        q: configurations, shape (N, nq).
+        dq: velocities, shape (N, nv) (free-flyer twist in the base's LOCAL frame [m/s, rad/s],
+            joint rates [rad/s]).
+        ddq: accelerations, shape (N, nv), same coordinates [m/s^2, rad/s^2].
+        tau: actuated joint torques [N m], shape (N, nu) (``nan`` where no wrenches exist).
+        wrenches: contact wrenches [N, N m], shape (N, k, 6), contact frames.
+        brlv_max: ``max |BRLV|`` per sample [-], shape (N,).
+        wrench_feasible: per sample, the full QP (torque and BRLV limits) was solvable.
+        contact_feasible: per sample, wrenches within the contact limits exist at all.
+        contacts: the contacts held during the motion (wrench order).
+        swing_limb: limb moved, or ``None``.
+        swing_target: the contact the swing limb lands on, or ``None``.
+        start: the start key pose; end: the end key pose.
+    """
+
+    duration: float
+    times: np.ndarray
+    q: np.ndarray
+    dq: np.ndarray
+    ddq: np.ndarray
+    tau: np.ndarray
+    wrenches: np.ndarray
+    brlv_max: np.ndarray
+    wrench_feasible: np.ndarray
+    contact_feasible: np.ndarray
+    contacts: tuple[ContactState, ...]
+    swing_limb: str | None
+    swing_target: ContactState | None
+    start: RobotState
+    end: RobotState
+
+    @property
+    def dt(self) -> float:
+        """Sample spacing [s]."""
+        return float(self.times[1] - self.times[0])
+
+    def __repr__(self) -> str:
+        return (
+            f"Trajectory(T={self.duration:.2f} s, {len(self.times)} samples, "
+            f"swing={self.swing_limb!r}, contacts={[c.limb for c in self.contacts]})"
+        )
+
+
+def time_trajectory(
+    robot: Robot,
+    path: MotionPath,
+    duration: float,
+    *,
+    dt: float | None = None,
+    samples: int = 61,
+    solver: str = "daqp",
+) -> Trajectory:
+    """Sample ``path`` over ``duration`` [s] and compute torques and contact wrenches.
+
+    Args:
+        robot: robot profile.
+        path: the whole-body path (:func:`connect`).
+        duration: motion time T [s] (> 0).
+        dt: sample spacing [s]; overrides ``samples`` when given.
+        samples: number of samples (uniform in time, both ends included).
+        solver: QP solver of the dynamic wrench QP.
+    """
+    if not np.isfinite(duration) or duration <= 0:
+        raise InvalidInput("duration", duration, "must be positive and finite [s]")
+    n = samples if dt is None else max(round(duration / dt) + 1, 3)
+    times = np.linspace(0.0, duration, n)
+    s = times / duration
+    sig, ds, dds = phase(s)
+    m = robot.model
+    data = m.createData()
+    k = len(path.contacts)
+    Q = np.zeros((n, m.nq))
+    V = np.zeros((n, m.nv))
+    A = np.zeros((n, m.nv))
+    tau = np.full((n, robot.nu), np.nan)
+    W = np.full((n, k, 6), np.nan)
+    bmax = np.full(n, np.nan)
+    wf = np.zeros(n, dtype=bool)
+    cf = np.zeros(n, dtype=bool)
+    for i in range(n):
+        Q[i] = path.q(sig[i])
+        dv, dd = path.derivatives(sig[i])
+        V[i] = dv * ds[i] / duration
+        A[i] = (dd * ds[i] ** 2 + dv * dds[i]) / duration**2
+        try:
+            sol = dynamic_wrenches(
+                robot, Q[i], V[i], A[i], path.contacts, solver,
+                wrench_bounds=path.wrench_bounds(sig[i]), data=data,
+            )  # fmt: skip
+        except InfeasibleStance:
+            continue
+        tau[i], W[i], bmax[i] = sol.tau, sol.wrenches, sol.brlv_max
+        wf[i], cf[i] = sol.feasible, True
+    end = path.end
+    for a in (times, Q, V, A, tau, W, bmax, wf, cf):
+        a.setflags(write=False)
+    return Trajectory(
+        duration=float(duration),
+        times=times,
+        q=Q,
+        dq=V,
+        ddq=A,
+        tau=tau,
+        wrenches=W,
+        brlv_max=bmax,
+        wrench_feasible=wf,
+        contact_feasible=cf,
+        contacts=path.contacts,
+        swing_limb=path.swing_limb,
+        swing_target=None if path.swing is None else end.contact(path.swing.limb),
+        start=path.start,
+        end=end,
+    )
+
+
+def hold_trajectory(
+    robot: Robot, state: RobotState, duration: float, *, dt: float = 0.01, solver: str = "daqp"
+) -> Trajectory:
+    """A static hold of key pose ``state`` for ``duration`` [s] (its contacts, its torques)."""
+    n = max(round(duration / dt) + 1, 2)
+    times = np.linspace(0.0, duration, n)
+    contacts = tuple(c for c in state.contacts if _loaded(state, c.limb))
+    sol = dynamic_wrenches(
+        robot, state.q, np.zeros(robot.model.nv), np.zeros(robot.model.nv), contacts, solver
+    )
+    arrays = (
+        times,
+        np.tile(state.q, (n, 1)),
+        np.zeros((n, robot.model.nv)),
+        np.zeros((n, robot.model.nv)),
+        np.tile(sol.tau, (n, 1)),
+        np.tile(sol.wrenches, (n, 1, 1)),
+        np.full(n, sol.brlv_max),
+        np.full(n, sol.feasible),
+        np.ones(n, dtype=bool),
+    )
+    for a in arrays:
+        a.setflags(write=False)
+    return Trajectory(float(duration), *arrays, contacts, None, None, state, state)
+
+
+# -- timing -----------------------------------------------------------------------------------
+def moving_average(
+    times: np.ndarray,
+    values: np.ndarray,
+    window: float = AVERAGE_WINDOW,
+    hold: float = 0.0,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Trailing moving average of a sampled signal extended by static holds.
+
+    Args:
+        times: uniform sample times [s], shape (N,).
+        values: signal, shape (N, ...) (e.g. torques [N m]).
+        window: averaging window [s].
+        hold: the first and last values are held for this long [s] before and after.
+
+    Returns:
+        ``(t, avg)``: end times [s] of the windows lying inside the extended signal and the
+        averages there; when the extended signal is shorter than ``window``, the single mean
+        of the whole extended signal, at its end time.
+    """
+    times = np.asarray(times, dtype=float)
+    values = np.asarray(values, dtype=float)
+    dt = float(times[1] - times[0])
+    nh = round(hold / dt)
+    ext = np.concatenate([np.repeat(values[:1], nh, 0), values, np.repeat(values[-1:], nh, 0)])
+    t = times[0] - nh * dt + dt * np.arange(len(ext))
+    # trapezoidal cumulative integral
+    cum = np.concatenate(
+        [np.zeros((1, *ext.shape[1:])), np.cumsum(0.5 * (ext[1:] + ext[:-1]) * dt, 0)]
+    )
+    nw = round(window / dt)
+    if nw >= len(ext) - 1:
+        span = t[-1] - t[0]
+        return t[-1:], (cum[-1:] / span) if span > 0 else ext[-1:]
+    avg = (cum[nw:] - cum[:-nw]) / (nw * dt)
+    return t[nw:], avg
+
+
+@dataclass(frozen=True)
+class TorquePeaks:
+    """Torque peaks of one timed trajectory.
+
+    Attributes:
+        duration: T [s].
+        instantaneous: ``max_t,j |tau_j| / tau_max_j`` [-] (``inf`` if some sample has no
+            wrenches within the contact limits).
+        average: ``max_t,j |avg_3s(tau_j)| / (0.7 tau_max_j)`` [-].
+        contact_ok: every sample has wrenches within the contact limits.
+        joint_instantaneous: joint name of the instantaneous peak.
+        joint_average: joint name of the average peak.
+    """
+
+    duration: float
+    instantaneous: float
+    average: float
+    contact_ok: bool
+    joint_instantaneous: str
+    joint_average: str
+
+    @property
+    def feasible(self) -> bool:
+        """Both limits met (to ``LIMIT_TOL``) and wrenches within the contact limits."""
+        tol = 1.0 + LIMIT_TOL
+        return self.contact_ok and self.instantaneous <= tol and self.average <= tol
+
+
+def torque_peaks(robot: Robot, traj: Trajectory, *, hold: float = 0.0) -> TorquePeaks:
+    """Both torque limits of ``traj`` as normalised peaks (module docstring, ``hold`` [s])."""
+    ok = bool(np.all(traj.contact_feasible))
+    names = robot.joint_names
+    if not ok:
+        return TorquePeaks(traj.duration, np.inf, np.inf, False, "", "")
+    inst = np.abs(traj.tau) / robot.tau_max
+    _, avg = moving_average(traj.times, traj.tau, AVERAGE_WINDOW, hold)
+    avgn = np.abs(avg) / (AVERAGE_RATIO * robot.tau_max)
+    ji = int(np.argmax(inst.max(axis=0)))
+    ja = int(np.argmax(avgn.max(axis=0)))
+    return TorquePeaks(
+        traj.duration, float(inst.max()), float(avgn.max()), True, names[ji], names[ja]
+    )
+
+
+@dataclass(frozen=True)
+class TimingResult:
+    """The feasible durations of a transition.
+
+    Attributes:
+        t_min, t_max: the feasible window [s] (``nan`` if no duration tried is feasible);
+            the first contiguous feasible interval of the sweep, boundaries bisected.
+        peaks: per tried duration (sorted by duration), the torque peaks.
+        hold: hold [s] used for the average (module docstring).
+        limit_below: what makes durations just below ``t_min`` infeasible
+            (``"instantaneous"``, ``"average"``, ``"contact"`` or ``""``); without a window,
+            what makes the shortest duration tried infeasible.
+        limit_above: what makes durations just above ``t_max`` infeasible (``""`` when the
+            largest duration tried is feasible); without a window, the longest one's.
+        time: wall time of the search [s].
+    """
+
+    t_min: float
+    t_max: float
+    peaks: tuple[TorquePeaks, ...]
+    hold: float
+    limit_below: str
+    limit_above: str
+    time: float
+
+    @property
+    def feasible(self) -> bool:
+        return bool(np.isfinite(self.t_min))
+
+    @property
+    def durations(self) -> np.ndarray:
+        return np.array([p.duration for p in self.peaks])
+
+    def __repr__(self) -> str:
+        return (
+            f"TimingResult(window=[{self.t_min:.3f}, {self.t_max:.3f}] s, "
+            f"below: {self.limit_below!r}, above: {self.limit_above!r}, "
+            f"{len(self.peaks)} durations)"
+        )
+
+
+def _binding(p: TorquePeaks) -> str:
+    if not p.contact_ok:
+        return "contact"
+    if p.instantaneous > 1.0 + LIMIT_TOL:
+        return "instantaneous"
+    if p.average > 1.0 + LIMIT_TOL:
+        return "average"
+    return ""
+
+
+def timing_window(
+    robot: Robot,
+    path: MotionPath,
+    durations: Sequence[float] = (0.4, 0.6, 0.8, 1.0, 1.5, 2.0, 3.0, 4.0, 6.0, 8.0),
+    *,
+    hold: float = 0.0,
+    samples: int = 61,
+    bisections: int = 5,
+    solver: str = "daqp",
+) -> TimingResult:
+    """Search the motion time T satisfying both torque limits (paper, IV-B).
+
+    Sweeps ``durations`` [s], then bisects the boundaries of the first contiguous feasible
+    interval ``bisections`` times each.
+
+    Args:
+        robot: robot profile.
+        path: the whole-body path.
+        durations: durations tried [s], increasing.
+        hold: static holds [s] around the motion for the 3 s average.
+        samples: time samples per trajectory.
+        bisections: bisection steps per boundary.
+        solver: QP solver.
+    """
+    t0 = time.perf_counter()
+    cache: dict[float, TorquePeaks] = {}
+
+    def peaks(T: float) -> TorquePeaks:
+        if T not in cache:
+            tr = time_trajectory(robot, path, T, samples=samples, solver=solver)
+            cache[T] = torque_peaks(robot, tr, hold=hold)
+        return cache[T]
+
+    ds = sorted(float(d) for d in durations)
+    ok = [peaks(T).feasible for T in ds]
+    if not any(ok):
+        ps = tuple(cache[k] for k in sorted(cache))
+        return TimingResult(
+            np.nan, np.nan, ps, hold, _binding(cache[ds[0]]), _binding(cache[ds[-1]]),
+            time.perf_counter() - t0,
+        )  # fmt: skip
+    i = ok.index(True)
+    j = i
+    while j + 1 < len(ds) and ok[j + 1]:
+        j += 1
+    lo_bad = ds[i - 1] if i > 0 else None
+    hi_bad = ds[j + 1] if j + 1 < len(ds) else None
+    t_min, t_max = ds[i], ds[j]
+    for _ in range(bisections if lo_bad is not None else 0):
+        mid = 0.5 * (lo_bad + t_min)
+        if peaks(mid).feasible:
+            t_min = mid
+        else:
+            lo_bad = mid
+    for _ in range(bisections if hi_bad is not None else 0):
+        mid = 0.5 * (hi_bad + t_max)
+        if peaks(mid).feasible:
+            t_max = mid
+        else:
+            hi_bad = mid
+    ps = tuple(cache[k] for k in sorted(cache))
+    below = _binding(cache[lo_bad]) if lo_bad is not None else ""
+    above = _binding(cache[hi_bad]) if hi_bad is not None else ""
+    return TimingResult(t_min, t_max, ps, hold, below, above, time.perf_counter() - t0)
+
+
+# -- Fig. 12 ----------------------------------------------------------------------------------
+def plot_knee_torques(
+    robot: Robot,
+    trajectories: Sequence[Trajectory],
+    path: str | Path,
+    *,
+    joints: Sequence[str] | None = None,
+    hold: float = 0.0,
+) -> Path:
+    """Fig. 12: 3 s average (top) and instantaneous (bottom) knee torques over time (PNG).
+
+    Args:
+        robot: robot profile (torque limits).
+        trajectories: timed trajectories (e.g. several durations of one transition).
+        path: PNG file to write.
+        joints: joints to draw (default: the knees, ``*knee*`` or ``leg_*_4_joint``).
+        hold: hold [s] of the average (as in :func:`torque_peaks`).
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    if joints is None:
+        joints = [
+            n for n in robot.joint_names if "knee" in n or (n.endswith("_4_joint") and "leg" in n)
+        ]
+    if not joints:
+        raise PlannerError("no knee joints found; pass joints=")
+    fig, (ax_a, ax_i) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
+    for tr in trajectories:
+        for name in joints:
+            j = robot.joint_index(name)
+            lbl = f"{name} T={tr.duration:.2f} s"
+            ax_i.plot(tr.times, tr.tau[:, j], label=lbl)
+            ta, avg = moving_average(tr.times, tr.tau[:, j], AVERAGE_WINDOW, hold)
+            ax_a.plot(ta, avg, marker="." if len(ta) == 1 else None, label=lbl)
+    for name in joints[:1]:
+        lim = robot.tau_max[robot.joint_index(name)]
+        for ax, value in ((ax_i, lim), (ax_a, AVERAGE_RATIO * lim)):
+            ax.axhline(value, color="k", ls="--", lw=0.8)
+            ax.axhline(-value, color="k", ls="--", lw=0.8)
+    ax_a.set_ylabel("3 s average torque [N m]")
+    ax_i.set_ylabel("instantaneous torque [N m]")
+    ax_i.set_xlabel("time [s]")
+    ax_a.legend(fontsize=7)
+    fig.tight_layout()
+    path = Path(path)
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path
+
+
+__all__ = [
+    "AVERAGE_RATIO",
+    "AVERAGE_WINDOW",
+    "MotionPath",
+    "SwingPath",
+    "TimingResult",
+    "TorquePeaks",
+    "Trajectory",
+    "build_dynamic_wrench_qp",
+    "connect",
+    "dynamic_wrenches",
+    "hold_trajectory",
+    "moving_average",
+    "phase",
+    "plot_knee_torques",
+    "swing_path",
+    "time_trajectory",
+    "timing_window",
+    "torque_peaks",
+]

@@ -1,0 +1,231 @@
+"""Key pose connection: swing paths, whole-body paths, the dynamic wrench QP and timing."""
+
+from __future__ import annotations
+
+import itertools
+from functools import cache
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+from planner.collision import CollisionChecker
+from planner.connector import (
+    connect,
+    dynamic_wrenches,
+    moving_average,
+    phase,
+    plot_knee_torques,
+    time_trajectory,
+    timing_window,
+    torque_peaks,
+)
+from planner.contact import contact_from_candidate
+from planner.ik import solve_ik
+from planner.optimizer import OptimizerConfig, optimize_robot_state
+from planner.robot import GRAVITY, load_robot
+from planner.state import RobotState
+from planner.statics import optimize_brlv
+
+
+@cache
+def climb_step_key_poses(rung: int = 6):
+    """Talos's first climbing step on the step ladder: (scene, robot, 4 key poses).
+
+    initial (both feet on the floor, hands on ``rail_*/rung``) -> remove (right foot unloaded,
+    kept at its contact) -> reach (right foot on ``step1/right``, zero wrench) -> suspend.
+    """
+    from scenes import make_scene
+
+    scene = make_scene("step_ladder")
+    robot = load_robot("talos", scene.planner["torque_scale"])
+
+    def contact(limb, name):
+        return contact_from_candidate(limb, scene.candidate(name), robot.mass)
+
+    rh, lh = contact("right_hand", f"rail_right/{rung}"), contact("left_hand", f"rail_left/{rung}")
+    lf, rf0 = contact("left_foot", "floor/left/0"), contact("right_foot", "floor/right/0")
+    rf1 = contact("right_foot", "step1/right")
+    four, three = [rh, lh, rf0, lf], [rh, lh, lf]
+    model = robot.model
+    q = np.array(robot.q_reference)
+    q[0] += lf.position[0]
+    com = pin.centerOfMass(model, model.createData(), q).copy()
+    for bodies in ((), scene.bodies):  # seed without the bodies first, as cli.balance_problem
+        q = np.array(solve_ik(robot, four, com, q, bodies, max_iterations=300).q)
+    cfg = OptimizerConfig(max_iterations=20)
+    s0 = optimize_robot_state(robot, four, q, scene.bodies, config=cfg).state
+    # remove: the optimizer's CoM on three contacts, the foot kept on its contact by the IK
+    r1 = optimize_robot_state(robot, three, s0.q, scene.bodies, config=cfg).state
+    q1 = np.array(solve_ik(robot, four, r1.com, s0.q, scene.bodies, max_iterations=300).q)
+    sol = optimize_brlv(robot, q1, three)
+    com1 = pin.centerOfMass(model, model.createData(), q1).copy()
+    s1 = RobotState(
+        "remove", "right_foot", q1, com1, tuple(three), sol.wrenches, sol.tau, sol.brlv,
+        sol.feasible,
+    )  # fmt: skip
+    q2 = np.array(s1.q)
+    for bodies in ((), scene.bodies):
+        q2 = np.array(solve_ik(robot, [*three, rf1], s1.com, q2, bodies, max_iterations=300).q)
+    sol = optimize_brlv(robot, q2, three)
+    w2 = np.vstack([sol.wrenches, np.zeros((1, 6))])
+    com2 = pin.centerOfMass(model, model.createData(), q2).copy()
+    s2 = RobotState(
+        "reach", "right_foot", q2, com2, (*three, rf1), w2, sol.tau, sol.brlv, sol.feasible
+    )
+    s3 = optimize_robot_state(
+        robot, [*three, rf1], q2, scene.bodies, config=cfg, phase="suspend",
+        target_limb="right_foot",
+    ).state  # fmt: skip
+    return scene, robot, (s0, s1, s2, s3)
+
+
+@cache
+def paths():
+    """Whole-body paths of the three transitions (remove, swing, suspend)."""
+    scene, robot, states = climb_step_key_poses()
+    return tuple(connect(robot, a, b, scene.bodies) for a, b in itertools.pairwise(states))
+
+
+def test_key_poses_are_feasible():
+    """The hand-built climbing step has four feasible key poses."""
+    _, _, states = climb_step_key_poses()
+    assert all(s.feasible for s in states)
+
+
+def test_phase_has_zero_end_derivatives():
+    """The quintic time law goes from 0 to 1 with zero velocity and acceleration at both ends."""
+    s, ds, dds = phase(np.array([0.0, 1.0]))
+    np.testing.assert_allclose(s, [0.0, 1.0])
+    np.testing.assert_allclose(ds, 0.0, atol=1e-12)
+    np.testing.assert_allclose(dds, 0.0, atol=1e-12)
+
+
+def test_swing_has_zero_end_velocity_and_acceleration():
+    """The swing frame starts and stops with zero velocity and acceleration (finite differences)."""
+    swing = paths()[1].swing
+    h = 1e-4
+    for s0, sign in ((0.0, 1.0), (1.0, -1.0)):
+        p0, p1, p2 = (swing.pose(s0 + sign * k * h)[0] for k in range(3))
+        assert np.linalg.norm((p1 - p0) / h) < 1e-6
+        assert np.linalg.norm((p2 - 2 * p1 + p0) / h**2) < 1e-2
+        R0, R1 = swing.pose(s0)[1], swing.pose(s0 + sign * h)[1]
+        assert np.linalg.norm(pin.log3(R0.T @ R1)) / h < 1e-6
+
+
+def test_swing_passes_through_start_approach_and_end():
+    """The swing path keeps the start and end poses and passes 5 cm off the target surface."""
+    _, robot, states = climb_step_key_poses()
+    swing = paths()[1].swing
+    data = robot.model.createData()
+    pin.framesForwardKinematics(robot.model, data, states[1].q)
+    start = data.oMf[robot.limb("right_foot").frame_id]
+    target = states[2].contact("right_foot")
+    np.testing.assert_allclose(swing.pose(0.0)[0], start.translation, atol=1e-9)
+    np.testing.assert_allclose(swing.pose(0.0)[1], start.rotation, atol=1e-9)
+    np.testing.assert_allclose(swing.pose(1.0)[0], target.position, atol=1e-9)
+    np.testing.assert_allclose(swing.pose(1.0)[1], target.rotation, atol=1e-9)
+    np.testing.assert_allclose(swing.position(swing.knots[3]), swing.approach_point, atol=1e-9)
+    assert (swing.approach_point - target.position) @ target.normal == pytest.approx(0.05)
+    np.testing.assert_allclose(swing.rotation(swing.knots[3]), target.rotation, atol=1e-9)
+
+
+def test_via_points_and_trajectory_are_clear_of_the_bodies():
+    """Via points keep the margin and the sampled whole-body swing does not penetrate the bodies."""
+    scene, robot, _ = climb_step_key_poses()
+    path = paths()[1]
+    assert min(path.swing.via_clearance) >= 0.03 - 1e-6
+    checker = CollisionChecker(robot, scene.bodies)
+    support = {c.limb: range(len(scene.bodies)) for c in path.contacts}
+    for sigma in np.linspace(0.1, 0.75, 14):
+        clearance = checker.min_clearance(path.q(sigma), support, self_collision=False)
+        assert clearance.value > -2e-3, (sigma, clearance)
+
+
+def test_whole_body_path_keeps_key_poses_and_contacts():
+    """The joint path starts and ends on the key poses and keeps the support contacts."""
+    _, robot, states = climb_step_key_poses()
+    path = paths()[1]
+    np.testing.assert_allclose(path.q(0.0), states[1].q, atol=1e-9)
+    np.testing.assert_allclose(path.q(1.0), states[2].q, atol=1e-9)
+    assert path.max_contact_error < 0.03
+    data = robot.model.createData()
+    for sigma in (0.25, 0.5, 0.75):
+        pin.framesForwardKinematics(robot.model, data, path.q(sigma))
+        for c in path.contacts:
+            err = np.linalg.norm(data.oMf[robot.limb(c.limb).frame_id].translation - c.position)
+            assert err < 5e-3, (sigma, c.limb, err)
+
+
+def test_dynamic_wrench_qp_reproduces_rnea():
+    """Wrenches and torques of the dynamic QP satisfy the equation of motion (RNEA and ABA)."""
+    _, robot, _ = climb_step_key_poses()
+    path = paths()[0]
+    tr = time_trajectory(robot, path, 1.0, samples=21)
+    i = 7
+    assert np.linalg.norm(tr.ddq[i]) > 0.05
+    sol = dynamic_wrenches(robot, tr.q[i], tr.dq[i], tr.ddq[i], path.contacts)
+    model = robot.model
+    data = model.createData()
+    b = pin.rnea(model, data, tr.q[i], tr.dq[i], tr.ddq[i])
+    JT = sol.qp.jacobians.transpose(2, 0, 1).reshape(model.nv, -1)
+    F = sol.wrenches.reshape(-1)
+    residual = b - JT @ F
+    assert np.max(np.abs(residual[:6])) < 1e-6 * robot.mass * GRAVITY
+    np.testing.assert_allclose(residual[6:], sol.tau, atol=1e-6)
+    tau_gen = np.concatenate([np.zeros(6), sol.tau]) + JT @ F
+    ddq = pin.aba(model, data, tr.q[i], tr.dq[i], tau_gen)
+    np.testing.assert_allclose(ddq, tr.ddq[i], atol=1e-6)
+
+
+def test_dynamic_qp_at_rest_is_the_static_qp():
+    """With zero velocity and acceleration the dynamic QP gives the static QP's wrenches."""
+    _, robot, states = climb_step_key_poses()
+    s = states[0]
+    zero = np.zeros(robot.model.nv)
+    dyn = dynamic_wrenches(robot, s.q, zero, zero, s.contacts)
+    stat = optimize_brlv(robot, s.q, s.contacts)
+    np.testing.assert_allclose(dyn.wrenches, stat.wrenches, atol=1e-5)
+
+
+def test_moving_average_of_constant_and_short_signals():
+    """A constant averages to itself; a signal shorter than the window to its mean."""
+    t = np.linspace(0.0, 5.0, 501)
+    _, avg = moving_average(t, np.full((501, 2), 3.0))
+    np.testing.assert_allclose(avg, 3.0)
+    t = np.linspace(0.0, 1.0, 101)
+    ta, avg = moving_average(t, t)
+    assert ta.shape == (1,) and avg[0] == pytest.approx(0.5)
+    _, avg = moving_average(t, t, hold=2.0)  # 2 s at 0, the ramp, 2 s at 1: window 3 s
+    assert avg.max() > 0.5 and avg.min() < 0.5
+
+
+def test_timing_window_fast_instantaneous_slow_average():
+    """A too fast remove violates the instantaneous limit, a too slow one the 3 s average."""
+    _, robot, _ = climb_step_key_poses()
+    path = paths()[0]
+    fast = torque_peaks(robot, time_trajectory(robot, path, 0.3, samples=41))
+    assert fast.instantaneous > 1.0
+    timing = timing_window(robot, path, (0.3, 1.0, 2.0, 5.0, 10.0), samples=41, bisections=3)
+    assert timing.feasible and 0.3 < timing.t_min < timing.t_max < 10.0
+    assert timing.limit_below == "instantaneous"
+    assert timing.limit_above == "average"
+    for p in timing.peaks:
+        assert p.feasible == (timing.t_min <= p.duration <= timing.t_max)
+    slow = [p for p in timing.peaks if p.duration > timing.t_max]
+    assert all(p.average > 1.0 for p in slow)
+
+
+def test_fast_swing_is_reported_infeasible():
+    """A swing much faster than its window breaks the instantaneous or the contact limits."""
+    _, robot, _ = climb_step_key_poses()
+    p = torque_peaks(robot, time_trajectory(robot, paths()[1], 0.8, samples=41))
+    assert not p.feasible and p.instantaneous > 1.0
+
+
+def test_plot_knee_torques_writes_png(tmp_path):
+    """The Fig. 12 plot is written as a PNG."""
+    _, robot, _ = climb_step_key_poses()
+    trs = [time_trajectory(robot, paths()[0], T, samples=31) for T in (1.0, 4.0)]
+    out = plot_knee_torques(robot, trs, tmp_path / "fig12.png")
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
