@@ -232,6 +232,8 @@ def solve_ik(
     touch_distance: float = 0.01,
     reach_margin: float | None = None,
     stall_iterations: int = 8,
+    soft_targets: Sequence[ContactState] = (),
+    soft_weight: float = 0.3,
     raise_on_failure: bool = False,
 ) -> IKResult:
     """Find a configuration putting each contact frame on its target and the CoM on target.
@@ -267,6 +269,10 @@ def solve_ik(
             limb's first joint (at ``q_init``) is unreachable; default 10% of the length.
         stall_iterations: stop when the largest normalised error has not improved by 1% in
             this many iterations.
+        soft_targets: poses (limb contact frame -> world pose) pursued with weight
+            ``soft_weight`` relative to the contacts and left out of the convergence test:
+            used to keep a free limb near where it was instead of letting it drift.
+        soft_weight: see ``soft_targets`` [-].
         raise_on_failure: raise ``IKNotConverged`` instead of returning ``converged=False``.
 
     Raises:
@@ -290,11 +296,15 @@ def solve_ik(
     free = np.concatenate([np.arange(6), 6 + np.flatnonzero(~robot.locked)])
     fa = free[6:]  # free actuated velocity indices
     lower, upper = m.lowerPositionLimit[fa + 1], m.upperPositionLimit[fa + 1]
-    targets = [pin.SE3(c.rotation, c.position) for c in contacts]
-    fids = [robot.limb(c.limb).frame_id for c in contacts]
-    weights = np.tile(np.r_[[position_weight] * 3, [rotation_weight] * 3], len(contacts))
+    nc = len(contacts)
+    targets = [pin.SE3(c.rotation, c.position) for c in (*contacts, *soft_targets)]
+    fids = [robot.limb(c.limb).frame_id for c in (*contacts, *soft_targets)]
+    per_frame = np.r_[[position_weight] * 3, [rotation_weight] * 3]
+    weights = np.concatenate(
+        [np.tile(per_frame, nc), np.tile(soft_weight * per_frame, len(soft_targets))]
+    )
     has_com = target is not None and np.any(w_com > 0)
-    rows = 6 * len(contacts) + (3 if has_com else 0)
+    rows = 6 * len(targets) + (3 if has_com else 0)
     A = np.zeros((rows, nv))
     b = np.zeros(rows)
     reg = np.full(len(free), damping)
@@ -314,8 +324,9 @@ def solve_ik(
             oMf = pin.updateFramePlacement(m, d, fid)
             fMt = oMf.actInv(oMt)
             e = pin.log6(fMt).vector
-            pos_err[k] = np.linalg.norm(oMt.translation - oMf.translation)
-            rot_err[k] = np.linalg.norm(e[3:])
+            if k < nc:
+                pos_err[k] = np.linalg.norm(oMt.translation - oMf.translation)
+                rot_err[k] = np.linalg.norm(e[3:])
             J = pin.getFrameJacobian(m, d, fid, pin.LOCAL)
             A[6 * k : 6 * k + 6] = pin.Jlog6(fMt.inverse()) @ J
             b[6 * k : 6 * k + 6] = e

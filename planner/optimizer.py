@@ -58,6 +58,9 @@ class OptimizerConfig:
         ik_max_iterations: iteration cap of each IK call.
         ik_solver: QP solver of the IK steps.
         max_halvings: line search: times a rejected CoM step is halved before giving up.
+        free_limb_hold: weight (relative to the contacts) of a soft IK task keeping each limb
+            without contact at its pose in ``q_init``, so a released limb does not drift; 0
+            turns it off.
         violation_penalty: weight of BRLV elements above 1 in the line-search merit.
         fd_fallback: when the Eq. 6-7 step does not lower the merit, line-search along a
             finite-difference gradient of the merit in the CoM's (x, y) instead.
@@ -75,6 +78,7 @@ class OptimizerConfig:
     torque_weight: float = 1.0
     ik_max_iterations: int = 100
     max_halvings: int = 3
+    free_limb_hold: float = 0.3
     fd_fallback: bool = True
     fd_step: float = 0.005
     violation_penalty: float = 1.0e4
@@ -254,6 +258,19 @@ def optimize_robot_state(
     if c.shape != (3,) or not np.all(np.isfinite(c)):
         raise InvalidInput("com_init", com_init, "must be a finite 3-vector [m]")
     centroid = np.mean([ct.position for ct in contacts], axis=0)
+    holds: tuple[ContactState, ...] = ()
+    if cfg.free_limb_hold > 0:
+        pin.framesForwardKinematics(model, data, q)
+        in_contact = {ct.limb for ct in contacts}
+        holds = tuple(
+            ContactState(
+                name,
+                data.oMf[lb.frame_id].translation.copy(),
+                data.oMf[lb.frame_id].rotation.copy(),
+            )
+            for name, lb in robot.limbs.items()
+            if name not in in_contact
+        )
     timers = {"ik": 0.0, "qp": 0.0}
     evaluations = 0
 
@@ -269,6 +286,8 @@ def optimize_robot_state(
             bodies,
             solver=cfg.ik_solver,
             max_iterations=cfg.ik_max_iterations,
+            soft_targets=holds,
+            soft_weight=cfg.free_limb_hold,
         )
         timers["ik"] += time.perf_counter() - t0
         qk = np.array(ik.q)

@@ -102,3 +102,18 @@ def test_bad_input(balance):
     q[12] = np.nan
     with pytest.raises(InvalidInput, match="q_init"):
         optimize_robot_state(robot, contacts, q, scene.bodies)
+
+
+def test_free_limb_is_held_where_it_was(balance):
+    """The limb without contact (left foot) stays within 5 mm / 1 deg of its starting pose."""
+    import pinocchio as pin
+
+    _, robot, _, q0, _, result = balance
+    d = robot.model.createData()
+    fid = robot.limb("left_foot").frame_id
+    pin.framesForwardKinematics(robot.model, d, q0)
+    start = d.oMf[fid].copy()
+    pin.framesForwardKinematics(robot.model, d, result.state.q)
+    moved = start.actInv(d.oMf[fid])
+    assert np.linalg.norm(moved.translation) < 5e-3
+    assert np.linalg.norm(pin.log3(moved.rotation)) < np.deg2rad(1.0)
