@@ -26,7 +26,8 @@ as :func:`planner.ik.solve_ik` does with the bodies a contact point lies on). Ev
 (shins, forearms, the toes against the next tread) stays checked.
 
 Self-collision pairs join geometries on different, non-adjacent joints (not parent and child),
-skipping pairs that already touch at the reference posture (closer than 5 mm there; they are
+skipping the link pairs the robot's SRDF disables (adjacent or never colliding; Talos: 459)
+and pairs that already touch at the reference posture (closer than 5 mm there; they are
 listed in :attr:`CollisionChecker.self_pairs_skipped`).
 """
 
@@ -35,6 +36,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Mapping, Sequence
 from functools import cache
 from typing import NamedTuple
+from xml.etree import ElementTree as ET
 
 import coal
 import numpy as np
@@ -42,7 +44,7 @@ import pinocchio as pin
 from scipy.spatial import ConvexHull, QhullError
 
 from planner.geometry import Box, Cylinder
-from planner.robot import Robot
+from planner.robot import Robot, robots_dir
 
 DISTAL_JOINTS = {"hand": 1, "foot": 2}
 """How many of a limb's last joints (with their subtrees) count as distal."""
@@ -149,6 +151,12 @@ def robot_shapes(robot: Robot) -> RobotShapes:
     i, k = np.triu_indices(len(joints), 1)
     keep = (joints[i] != joints[k]) & (parent[i] != joints[k]) & (parent[k] != joints[i])
     pairs = np.column_stack([i[keep], k[keep]])
+    disabled = srdf_disabled_pairs(robot)
+    if disabled:
+        pairs = np.array(
+            [p for p in pairs if frozenset((links[p[0]], links[p[1]])) not in disabled],
+            dtype=int,
+        ).reshape(-1, 2)
     shp = RobotShapes(
         tuple(shapes),
         joints,
@@ -175,6 +183,15 @@ def robot_shapes(robot: Robot) -> RobotShapes:
         self_pairs=np.array(good, dtype=int).reshape(-1, 2),
         self_pairs_skipped=np.array(bad, dtype=int).reshape(-1, 2),
     )
+
+
+def srdf_disabled_pairs(robot: Robot) -> set[frozenset[str]]:
+    """Link pairs the robot's SRDF marks ``disable_collisions`` (adjacent or never colliding,
+    as sampled by MoveIt's setup assistant); empty without an SRDF."""
+    if not robot.spec.srdf:
+        return set()
+    root = ET.parse(robots_dir() / robot.spec.srdf).getroot()
+    return {frozenset((e.get("link1"), e.get("link2"))) for e in root.iter("disable_collisions")}
 
 
 def _request() -> coal.DistanceRequest:

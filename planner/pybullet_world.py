@@ -438,6 +438,7 @@ class PyBulletWorld:
         q: np.ndarray | None,
         max_distance: float = 0.05,
         exclude_links: Iterable[str] = (),
+        exclude_pairs: Iterable[tuple[str, str]] = (),
     ) -> Proximity:
         """Smallest signed distance between two robot links that may collide.
 
@@ -448,6 +449,8 @@ class PyBulletWorld:
             q: configuration to check, or ``None`` for the current one.
             max_distance: pairs farther apart than this [m] are not reported.
             exclude_links: URDF link names to ignore, with every link rigidly attached to them.
+            exclude_pairs: URDF link-name pairs (either order) not to check, e.g. the SRDF's
+                ``disable_collisions``.
 
         Returns:
             The closest link pair (``other`` is the second link); ``distance`` is ``inf`` if no
@@ -455,9 +458,15 @@ class PyBulletWorld:
         """
         self._pose(q)
         skip = self._excluded(exclude_links)
+        skip_pairs = {frozenset(p) for p in exclude_pairs}
         best = Proximity(math.inf)
         for a, b in self._self_pairs:
             if a in skip or b in skip:
+                continue
+            if (
+                skip_pairs
+                and frozenset((self.link_names[a + 1], self.link_names[b + 1])) in skip_pairs
+            ):
                 continue
             pt = self._pair_distance(a, b, max_distance)
             if pt is not None and pt[8] < best.distance:

@@ -139,3 +139,15 @@ def test_skipped_self_pairs_touch_at_reference(talos):
     shapes = robot_shapes(talos)
     assert len(shapes.self_pairs) > 500
     assert len(shapes.self_pairs_skipped) < 0.1 * len(shapes.self_pairs)
+
+
+def test_srdf_disabled_pairs_are_not_checked(talos):
+    """Link pairs the Talos SRDF declares adjacent or never colliding are left out."""
+    from planner.collision import srdf_disabled_pairs
+
+    disabled = srdf_disabled_pairs(talos)
+    assert len(disabled) > 400
+    shapes = robot_shapes(talos)
+    checked = {frozenset((shapes.links[a], shapes.links[b])) for a, b in shapes.self_pairs}
+    assert not checked & disabled
+    assert frozenset(("leg_left_4_link", "leg_right_4_link")) in checked  # knees still are

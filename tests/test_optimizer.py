@@ -51,7 +51,9 @@ def test_balance_state_passes_independent_checks(balance):
 
 
 def test_balance_state_is_collision_free_in_pybullet(balance):
-    """PyBullet's mesh distances (independent of the planner's hulls) show no penetration."""
+    """PyBullet's mesh distances (independent of the planner's hulls) show no penetration of
+    the scene or of the robot itself."""
+    from planner.collision import srdf_disabled_pairs
     from planner.pybullet_world import PyBulletWorld
 
     scene, robot, _, *_, result = balance
@@ -59,7 +61,12 @@ def test_balance_state_is_collision_free_in_pybullet(balance):
         # the contacting hands and foot touch their rail and tread; check everything else
         distal = ["right_sole_link", "gripper_left_base_link", "gripper_right_base_link"]
         prox = world.closest_distance(result.state.q, exclude_links=distal)
+        # every link pair except those the robot's SRDF declares adjacent or never colliding
+        own = world.self_collision_distance(
+            result.state.q, exclude_pairs=[tuple(p) for p in srdf_disabled_pairs(robot)]
+        )
     assert prox.distance > -2e-3, prox
+    assert own.distance > -2e-3, own
 
 
 def test_history_records_the_com_path(balance):
