@@ -237,9 +237,11 @@ def optimize_robot_state(
     proposal is accepted when it lowers the :func:`merit` (BRLV norm squared plus a penalty on
     elements above 1); otherwise the step is halved up to ``max_halvings`` times. When Eq. 6-7
     gives no descent, a finite-difference gradient of the merit in the CoM's (x, y) is
-    line-searched instead (``fd_fallback``); the loop stops when neither helps. A CoM target
-    whose stance has no static equilibrium at all is
-    followed by a step toward the contacts' centroid.
+    line-searched instead (``fd_fallback``); after such a fallback step, the next iteration
+    first retries the same step, and a rejected Eq. 6-7 step is then not halved (these only
+    save evaluations: every accepted step lowers the merit). The loop stops when nothing helps.
+    A CoM target whose stance has no static equilibrium at all is followed by a step toward
+    the contacts' centroid.
 
     Args:
         robot: robot profile.
@@ -326,9 +328,9 @@ def optimize_robot_state(
         result: _Eval
         com_target: np.ndarray
 
-    def line_search(cur: _Eval, step: np.ndarray) -> _Accepted | None:
+    def line_search(cur: _Eval, step: np.ndarray, halvings: int) -> _Accepted | None:
         trial_step = step
-        for _ in range(cfg.max_halvings + 1):
+        for _ in range(halvings + 1):
             if np.linalg.norm(trial_step) < cfg.min_step:
                 return None
             trial = evaluate(cur.com + trial_step, cur.q)
@@ -359,6 +361,8 @@ def optimize_robot_state(
     reason, converged = "loop limit", False
     stale = 0
     prev_merit = np.inf
+    last_source: str | None = None
+    last_step: np.ndarray | None = None
     for it in range(cfg.max_iterations):
         if not cur.ik.converged:
             history.append(record(it, target, cur, np.zeros(3)))
@@ -381,10 +385,21 @@ def optimize_robot_state(
         if best is not None and stale >= cfg.patience:
             reason, converged = "BRLV converged", True
             break
-        accepted = line_search(cur, step)
+        # Directions, in order: after a fallback success, the last accepted step again (one
+        # evaluation); Eq. 6-7 (halved only if it worked last time); the FD gradient.
+        accepted = None
+        if last_source == "fallback" and last_step is not None:
+            accepted = line_search(cur, last_step, 0)
+            source = "fallback"
+        if accepted is None:
+            halvings = cfg.max_halvings if last_source in (None, "eq67") else 0
+            accepted = line_search(cur, step, halvings)
+            source = "eq67"
         if accepted is None and cur.sol is not None and cfg.fd_fallback:
-            accepted = line_search(cur, fd_direction(cur))
+            accepted = line_search(cur, fd_direction(cur), cfg.max_halvings)
+            source = "fallback"
         if accepted is not None:
+            last_source, last_step = source, accepted.com_target - cur.com
             target = accepted.com_target
             accepted = accepted.result
         if accepted is None:
