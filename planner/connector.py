@@ -70,7 +70,6 @@ the feasible window ``[T_min, T_max]``.
 from __future__ import annotations
 
 import time
-import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -78,7 +77,6 @@ from pathlib import Path
 import coal
 import numpy as np
 import pinocchio as pin
-import qpsolvers
 from scipy.interpolate import CubicSpline
 
 from planner.brlv import compute_brlv
@@ -86,9 +84,16 @@ from planner.collision import _body_shape, _request, robot_shapes
 from planner.contact import ContactState
 from planner.exceptions import InfeasibleStance, InvalidInput, PlannerError
 from planner.ik import solve_ik
-from planner.robot import GRAVITY, Robot
+from planner.robot import Robot
 from planner.state import RobotState
-from planner.statics import EQ_TOL, INEQ_TOL, WrenchQP, WrenchSolution, check_solver
+from planner.statics import (
+    INEQ_TOL,
+    WrenchQP,
+    WrenchSolution,
+    build_wrench_qp,
+    check_solver,
+    solve_wrench_qp,
+)
 
 #: Length of the moving-average window of the average torque limit [s] (paper: 3 s).
 AVERAGE_WINDOW = 3.0
@@ -554,82 +559,17 @@ def build_dynamic_wrench_qp(
     q = robot.check_configuration(q)
     model = robot.model
     data = data if data is not None else model.createData()
-    k = len(contacts)
-    if k == 0:
-        raise InvalidInput("contacts", contacts, "at least one contact is needed")
-    pin.computeJointJacobians(model, data, q)
-    pin.updateFramePlacements(model, data)
-    J = np.array(
-        [
-            pin.getFrameJacobian(model, data, robot.limb(c.limb).frame_id, pin.LOCAL)
-            for c in contacts
-        ]
-    )
     b = pin.rnea(model, data, q, np.asarray(dq, float), np.asarray(ddq, float)).copy()
-    JT = J.transpose(2, 0, 1).reshape(model.nv, 6 * k)
-    f_max = np.concatenate([c.limits.f_max() for c in contacts])
-    D = JT * f_max
-    w = 1.0 / robot.tau_max
-    Dt = D[6:] * w[:, None]
-    P = 2.0 * (np.eye(6 * k) + torque_weight * Dt.T @ Dt)
-    qv = -2.0 * torque_weight * Dt.T @ (b[6:] * w)
-    G_blocks, h_blocks = [], []
-    for i, c in enumerate(contacts):
-        C, d = c.limits.inequalities()
-        Ci = np.zeros((C.shape[0], 6 * k))
-        Ci[:, 6 * i : 6 * i + 6] = C * c.limits.f_max()
-        s = np.linalg.norm(Ci, axis=1)
-        G_blocks.append(Ci / s[:, None])
-        h_blocks.append(d / s)
-    ub = np.full(6 * k, np.inf)
-    if torque_limits:
-        loaded = np.any(np.abs(Dt) > 1e-12, axis=1)
-        G_blocks += [-Dt[loaded], Dt[loaded]]
-        h_blocks += [1.0 - (b[6:] * w)[loaded], 1.0 + (b[6:] * w)[loaded]]
-        ub[:] = 1.0
-    if wrench_bounds is not None:  # without torque limits only the hand-over bounds (< 1)
-        u = np.clip(np.asarray(wrench_bounds, dtype=float), 0.0, 1.0)
-        if not torque_limits:
-            u = np.where(u < 1.0 - 1e-9, u, np.inf)
-        ub = np.minimum(ub, np.repeat(u, 6))
-    has_box = np.all(np.isfinite(ub))
-    if not has_box and np.any(np.isfinite(ub)):
-        ub = np.where(np.isfinite(ub), ub, 1e6)  # solvers want finite boxes
-        has_box = True
-    scale_eq = 1.0 / (robot.mass * GRAVITY)
-    problem = qpsolvers.Problem(
-        P=P,
-        q=qv,
-        G=np.vstack(G_blocks),
-        h=np.concatenate(h_blocks),
-        A=D[:6] * scale_eq,
-        b=b[:6] * scale_eq,
-        lb=-ub if has_box else None,
-        ub=ub if has_box else None,
+    return build_wrench_qp(
+        robot,
+        q,
+        contacts,
+        torque_weight=torque_weight,
+        torque_limits=torque_limits,
+        data=data,
+        generalized_force=b,
+        wrench_bounds=wrench_bounds,
     )
-    return WrenchQP(problem, f_max, b[:6], JT[:6], b[6:], JT[6:], tuple(contacts), torque_limits, J)
-
-
-def _solve_checked(qp: WrenchQP, solver: str, robot: Robot):
-    t0 = time.perf_counter()
-    try:
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            sol = qpsolvers.solve_problem(qp.problem, solver=solver)
-        x = sol.x if sol.found else None
-    except Exception:  # a backend failure is a failed solve
-        x = None
-    dt = time.perf_counter() - t0
-    if x is None or not np.all(np.isfinite(x)):
-        return None, np.inf, np.inf, dt
-    F = x * qp.f_max
-    eq = float(np.max(np.abs(qp.A_base @ F - qp.g_base)))
-    pr = qp.problem
-    viol = float(np.max(pr.G @ x - pr.h))
-    if pr.lb is not None:
-        viol = max(viol, float(np.max(pr.lb - x)), float(np.max(x - pr.ub)))
-    ok = eq <= EQ_TOL * robot.mass * GRAVITY and viol <= INEQ_TOL
-    return (x if ok else None), eq, viol, dt
 
 
 def dynamic_wrenches(
@@ -656,11 +596,11 @@ def dynamic_wrenches(
     check_solver(solver)
     kw = dict(torque_weight=torque_weight, wrench_bounds=wrench_bounds, data=data)
     qp = build_dynamic_wrench_qp(robot, q, dq, ddq, contacts, torque_limits=True, **kw)
-    x, eq, viol, t = _solve_checked(qp, solver, robot)
+    x, eq, viol, t = solve_wrench_qp(qp, solver, robot)
     relaxed = False
     if x is None:
         qp = build_dynamic_wrench_qp(robot, q, dq, ddq, contacts, torque_limits=False, **kw)
-        x, eq, viol, t2 = _solve_checked(qp, solver, robot)
+        x, eq, viol, t2 = solve_wrench_qp(qp, solver, robot)
         t += t2
         relaxed = True
         if x is None:

@@ -118,12 +118,13 @@ class BacktrackingExhausted(PlannerError):
     """The motion sequencer ran out of candidates or budget."""
 
 
-class SceneError(PlannerError, ValueError):
-    """A scene description is malformed.
+class FieldError(PlannerError, ValueError):
+    """A file or description is malformed at one field.
 
     Attributes:
-        path: the file it came from (or ``None`` for an in-memory scene).
         field: the dotted path of the offending field, e.g. ``bodies[3].size``.
+        reason: what is wrong with it.
+        path: the file it came from (or ``None`` for in-memory data).
     """
 
     def __init__(self, field: str, reason: str, path: str | None = None):
@@ -134,12 +135,9 @@ class SceneError(PlannerError, ValueError):
         super().__init__(f"{where}{field}: {reason}")
 
 
-class PlanFormatError(PlannerError, ValueError):
-    """A plan file is malformed (names the file and the field)."""
+class SceneError(FieldError):
+    """A scene description (YAML file or dict) is malformed."""
 
-    def __init__(self, field: str, reason: str, path: str | None = None):
-        self.field = field
-        self.reason = reason
-        self.path = path
-        where = f"{path}: " if path else ""
-        super().__init__(f"{where}{field}: {reason}")
+
+class PlanFormatError(FieldError):
+    """A plan file (brlv-plan/1) is malformed."""

@@ -161,6 +161,8 @@ def build_wrench_qp(
     torque_limits: bool = True,
     data=None,
     jacobians: np.ndarray | None = None,
+    generalized_force: np.ndarray | None = None,
+    wrench_bounds: np.ndarray | None = None,
 ) -> WrenchQP:
     """Build the wrench QP at configuration ``q`` (module docstring) without solving it.
 
@@ -172,6 +174,12 @@ def build_wrench_qp(
         torque_limits: include Eq. 2 and the BRLV bound ``|x| <= 1``.
         data: optional Pinocchio data to reuse.
         jacobians: optional precomputed LOCAL contact Jacobians (k, 6, nv).
+        generalized_force: the generalised force the contacts must balance [N, N m], shape
+            (nv,); default the gravity ``g(q)`` (statics). The connector passes the inverse
+            dynamics ``rnea(q, dq, ddq) = M ddq + h`` for motions.
+        wrench_bounds: optional per-contact bound ``u_i`` in [0, 1], shape (k,):
+            ``|F_i / F_max_i| <= u_i`` (applied also without torque limits, where only bounds
+            below 1 are kept), e.g. to ramp a contact's load in or out during a motion.
     """
     q = robot.check_configuration(q)
     if not contacts:
@@ -185,7 +193,12 @@ def build_wrench_qp(
     data = data if data is not None else model.createData()
     k = len(contacts)
     J = contact_jacobians(robot, q, contacts, data) if jacobians is None else jacobians
-    g = pin.computeGeneralizedGravity(model, data, q)
+    if generalized_force is None:
+        g = pin.computeGeneralizedGravity(model, data, q)
+    else:
+        g = np.asarray(generalized_force, dtype=float)
+        if g.shape != (model.nv,) or not np.all(np.isfinite(g)):
+            raise InvalidInput("generalized_force", g.shape, f"expected finite ({model.nv},)")
     JT = J.transpose(2, 0, 1).reshape(model.nv, 6 * k)  # (nv, 6k): column block i = J_i^T
     f_max = np.concatenate([c.limits.f_max() for c in contacts])
     D = JT * f_max  # maps x to J^T F
@@ -204,13 +217,23 @@ def build_wrench_qp(
         s = np.linalg.norm(Ci, axis=1)
         G_blocks.append(Ci / s[:, None])
         h_blocks.append(d / s)
-    lb = ub = None
+    ub = np.full(6 * k, np.inf)
     if torque_limits:
         # joints that no contact loads have constant torque; checked after the solve
         loaded = np.any(np.abs(Dt) > 1e-12, axis=1)
         G_blocks += [-Dt[loaded], Dt[loaded]]
         h_blocks += [1.0 - (g_act * w)[loaded], 1.0 + (g_act * w)[loaded]]
-        lb, ub = -np.ones(6 * k), np.ones(6 * k)
+        ub[:] = 1.0
+    if wrench_bounds is not None:
+        u = np.clip(np.asarray(wrench_bounds, dtype=float).reshape(k), 0.0, 1.0)
+        if not torque_limits:
+            u = np.where(u < 1.0 - 1e-9, u, np.inf)
+        ub = np.minimum(ub, np.repeat(u, 6))
+    if np.any(np.isfinite(ub)):
+        ub = np.where(np.isfinite(ub), ub, 1e6)  # solvers want finite boxes
+        lb = -ub
+    else:
+        lb = ub = None
     scale_eq = 1.0 / (robot.mass * GRAVITY)
     problem = qpsolvers.Problem(
         P=P,
@@ -274,6 +297,19 @@ def _check(qp: WrenchQP, x: np.ndarray | None, robot: Robot) -> tuple[bool, floa
     viol = _violation(qp.problem, x)
     ok = eq <= EQ_TOL * robot.mass * GRAVITY and viol <= INEQ_TOL
     return ok, eq, viol
+
+
+def solve_wrench_qp(qp: WrenchQP, solver: str, robot: Robot):
+    """Solve a built wrench QP and check it independently of the solver's status.
+
+    Returns:
+        ``(x, eq_residual, violation, solve_time)``: ``x`` the normalised wrenches, or ``None``
+        when the solve failed or its equilibrium residual exceeds ``1e-6 m g`` [N] or its
+        inequality violation ``1e-6`` (normalised); the residuals of the candidate; [s].
+    """
+    x, t = _solve(qp, solver)
+    ok, eq, viol = _check(qp, x, robot)
+    return (x if ok else None), eq, viol, t
 
 
 def optimize_brlv(
@@ -365,4 +401,5 @@ __all__ = [
     "check_solver",
     "contact_jacobians",
     "optimize_brlv",
+    "solve_wrench_qp",
 ]
