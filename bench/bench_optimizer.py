@@ -45,7 +45,7 @@ def main(argv=None) -> None:
     rows = []
     for solver in ("daqp", "quadprog", "osqp"):
         for cs in (contacts, [*contacts, left]):
-            t = median_time(lambda s=solver, c=cs: optimize_brlv(robot, q, c, s), 200)
+            t = median_time(lambda s=solver, c=cs: optimize_brlv(robot, q, c, s), 200)  # robot.data
             rows.append(
                 (f"wrench QP (build + solve + checks), {len(cs)} contacts, {solver}", t, "")
             )

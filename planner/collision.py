@@ -404,21 +404,43 @@ class CollisionChecker:
         Returns:
             G: shape (A, nv); h: shape (A,) [m]; with ``with_clearance`` the distances (A,).
         """
-        rows, h, dist = [], [], []
-        jac: dict[int, np.ndarray] = {}
-        for a, b, is_self, d, p1, p2, n in self.pairs(
-            data, ignore_limbs, activation, self_collision
-        ):
-            grad = -n @ self._point_jacobian(data, a, p1, jac)
-            if is_self:
-                grad = grad + n @ self._point_jacobian(data, b, p2, jac)
-            rows.append(-grad)
-            h.append(gain * (d - (self_margin if is_self else margin)))
-            dist.append(d)
+        found = self.pairs(data, ignore_limbs, activation, self_collision)
         nv = self.model.nv
-        G = np.array(rows).reshape(-1, nv)
-        out = (G, np.array(h), np.array(dist)) if with_clearance else (G, np.array(h))
-        return out
+        if not found:
+            empty = (np.zeros((0, nv)), np.zeros(0))
+            return (*empty, np.zeros(0)) if with_clearance else empty
+        a = np.array([f[0] for f in found])
+        b = np.array([f[1] for f in found])
+        is_self = np.array([f[2] for f in found])
+        dist = np.array([f[3] for f in found])
+        p1 = np.array([f[4] for f in found])
+        p2 = np.array([f[5] for f in found])
+        n = np.array([f[6] for f in found])
+        joints = self.shapes.joints
+        ja = joints[a]
+        jb = np.where(is_self, joints[np.where(is_self, b, 0)], 0)
+        needed = np.unique(np.concatenate([ja, jb[is_self]]))
+        J6 = {
+            int(j): pin.getJointJacobian(self.model, data, int(j), pin.LOCAL_WORLD_ALIGNED)
+            for j in needed
+        }
+        origin = {int(j): data.oMi[int(j)].translation for j in needed}
+
+        def normal_rows(jidx, points, n):
+            """``n^T J_p(point)`` for each pair: translational Jacobian of a point on a joint,
+            ``J_v - [r]x J_w`` with ``r`` from the joint origin, projected on ``n``."""
+            Jv = np.array([J6[int(j)][:3] for j in jidx])
+            Jw = np.array([J6[int(j)][3:] for j in jidx])
+            r = points - np.array([origin[int(j)] for j in jidx])
+            # n^T [r]x Jw = (n x r)^T Jw
+            return np.einsum("ai,aij->aj", n, Jv) - np.einsum("ai,aij->aj", np.cross(n, r), Jw)
+
+        grad = -normal_rows(ja, p1, n)
+        if is_self.any():
+            grad[is_self] += normal_rows(jb[is_self], p2[is_self], n[is_self])
+        G = -grad
+        h = gain * (dist - np.where(is_self, self_margin, margin))
+        return (G, h, dist) if with_clearance else (G, h)
 
     def min_clearance(
         self,

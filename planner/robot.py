@@ -247,6 +247,8 @@ class Robot:
         joint_names: names of the actuated joints in Pinocchio's order.
         mass: total mass [kg].
         q_reference: reference configuration (Talos: SRDF half-sitting), feet on z = 0.
+        data: a scratch Pinocchio data that functions use when not given one (creating one
+            costs ~0.3 ms for Talos); not thread-safe: give each thread its own.
         locked: boolean mask over actuated joints the IK keeps at ``q_reference``.
     """
 

@@ -141,7 +141,7 @@ class WrenchSolution:
 def contact_jacobians(robot: Robot, q: np.ndarray, contacts: Sequence[ContactState], data=None):
     """LOCAL Jacobians of the contacts' frames, shape (k, 6, nv); runs forward kinematics."""
     model = robot.model
-    data = data if data is not None else model.createData()
+    data = data if data is not None else robot.data  # scratch, not thread-safe
     pin.computeJointJacobians(model, data, q)
     pin.updateFramePlacements(model, data)
     return np.array(
@@ -190,7 +190,7 @@ def build_wrench_qp(
     for c in contacts:
         robot.limb(c.limb)  # raises LimbNotFound
     model = robot.model
-    data = data if data is not None else model.createData()
+    data = data if data is not None else robot.data  # scratch, not thread-safe
     k = len(contacts)
     J = contact_jacobians(robot, q, contacts, data) if jacobians is None else jacobians
     if generalized_force is None:
