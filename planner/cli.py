@@ -114,8 +114,8 @@ def print_history(result: OptimizerResult, file=None) -> None:
         "max|BRLV|",
         "> 1.0",
         "feasible",
-        "CoM x [m]",
-        "CoM y [m]",
+        "CoM x (m)",
+        "CoM y (m)",
         "IK iters",
     ):
         t.add_column(col, justify="right")
@@ -234,6 +234,99 @@ def balance_main(argv=None) -> int:
                 save_png(out / "final_pose.png", world.render(480, 360, cam))
     print(f"wrote {out}/")
     return 0 if result.feasible else 1
+
+
+def plan_main(argv=None) -> int:
+    """Entry point of ``brlv-plan``: the motion sequencer with the greedy selector.
+
+    Plans a scene with Talos (or G1) and writes into ``--out``: ``plan.json`` (brlv-plan/1;
+    the deepest partial plan when the goal is not reached), ``brlv_per_limb.png`` (Fig. 6) and
+    ``key_poses.png`` (Fig. 7, every state rendered); prints a summary table. Exit status 0
+    when the goal was reached, 1 when not (the partial plan is still written), 2 on bad input.
+    """
+    from rich.console import Console
+    from rich.table import Table
+
+    from planner.sequencer import SequencerConfig, plan
+    from scenes import SCENES, make_scene
+
+    ap = argparse.ArgumentParser(prog="brlv-plan", description=plan_main.__doc__.split("\n")[0])
+    ap.add_argument("--scene", default="step_ladder", choices=SCENES)
+    ap.add_argument("--seed", type=int, default=None, help="rock wall seed")
+    ap.add_argument("--robot", default="talos", choices=available_robots())
+    ap.add_argument(
+        "--torque-scale",
+        type=float,
+        default=None,
+        help="tau_max = URDF effort x this (default: the scene's)",
+    )
+    ap.add_argument("--max-time", type=float, default=300.0, help="planning budget [s]")
+    ap.add_argument("--max-backtracks", type=int, default=50)
+    ap.add_argument("--out", type=Path, default=Path("out/plan"))
+    ap.add_argument("--no-pictures", action="store_true", help="skip the PyBullet renders")
+    args = ap.parse_args(argv)
+    console = Console(width=110)
+    try:
+        params = {"seed": args.seed} if args.seed is not None else {}
+        scene = make_scene(args.scene, **params)
+        ts = args.torque_scale if args.torque_scale is not None else scene.planner["torque_scale"]
+        robot = load_robot(args.robot, torque_scale=ts)
+        cfg = SequencerConfig(max_time=args.max_time, max_backtracks=args.max_backtracks)
+        with console.status(f"planning {args.scene} with {args.robot} (tau x {ts})..."):
+            result = plan(scene, robot, config=cfg)
+    except PlannerError as e:
+        print(f"brlv-plan: error: {e}", file=sys.stderr)
+        return 2
+    st = result.stats
+    table = Table(title=f"brlv-plan: {args.scene}, {args.robot}")
+    table.add_column("quantity")
+    table.add_column("value", justify="right")
+    rows = [
+        ("goal reached", "yes" if result.success else "no"),
+        ("stopped because", result.reason),
+        ("states in the plan", str(st.states)),
+        ("states generated", str(st.states_generated)),
+        ("backtracks", str(st.backtracks)),
+        ("optimizer calls", str(st.optimizer_calls)),
+        ("planning time (s)", f"{st.time_s:.2f}"),
+        ("time per state (s)", f"{st.time_s / max(st.states_generated, 1):.3f}"),
+    ]
+    for k, v in rows:
+        table.add_row(k, v)
+    console.print(table)
+    if st.transitions:
+        tt = Table(title="transitions")
+        for col in ("limb", "candidate", "variant", "tried", "max|BRLV| remove/reach/suspend"):
+            tt.add_column(col)
+        for t in st.transitions:
+            tt.add_row(
+                t.limb,
+                t.candidate,
+                t.variant,
+                str(len(t.tried)),
+                " / ".join(f"{v:.3f}" for v in t.brlv_max),
+            )
+        console.print(tt)
+    out_plan = result.plan if result.success else result.partial
+    args.out.mkdir(parents=True, exist_ok=True)
+    if out_plan is not None:
+        from planner.report import plot_plan_brlv
+
+        save_plan(out_plan, args.out / "plan.json")
+        plot_plan_brlv(out_plan, args.out / "brlv_per_limb.png")
+        if not args.no_pictures:
+            from planner.pybullet_world import Camera, PyBulletWorld, save_png
+
+            c = np.mean([s.com for s in out_plan.states], axis=0)
+            cam = Camera(target=(c[0], c[1], c[2] - 0.15), distance=2.8, yaw=-30, pitch=-10)
+            with PyBulletWorld(robot, scene.bodies) as world:
+                frames = world.render_configurations([s.q for s in out_plan.states], 240, 320, cam)
+            save_png(args.out / "key_poses.png", np.concatenate(frames, axis=1))
+        print(
+            f"wrote {args.out}/ ({'plan' if result.success else 'partial plan'}, "
+            f"{len(out_plan.states)} states)"
+        )
+    return 0 if result.success else 1
 
 
 if __name__ == "__main__":  # pragma: no cover

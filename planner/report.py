@@ -51,3 +51,26 @@ def plot_history(result: OptimizerResult, path: str | Path, limb: str = "right_f
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
+
+
+def plot_plan_brlv(plan, path: str | Path) -> Path:
+    """The paper's Fig. 6: ``max |BRLV_i|`` of every limb over the plan's states.
+
+    A limb's value is the largest absolute element of its BRLV (chain torques, and force and
+    moment while in contact); the dotted line is the limit 1.
+    """
+    path = Path(path)
+    fig, ax = plt.subplots(figsize=(10, 3.6), constrained_layout=True)
+    xs = np.arange(len(plan.states))
+    for limb in plan.robot.limbs:
+        ax.plot(xs, [s.brlv.limbs[limb].max_abs for s in plan.states], "o-", ms=3, label=limb)
+    ax.axhline(1.0, color="k", lw=0.8, ls=":")
+    ax.set_xticks(xs, [s.phase[0] for s in plan.states], fontsize=7)
+    ax.set_xlabel("state (i initial, r remove/reach, s suspend)")
+    ax.set_ylabel("max |BRLV_i| [-]")
+    ax.set_title(f"{plan.robot.name} on {plan.scene_name}: BRLV per limb over {len(xs)} states")
+    ax.legend(fontsize=7, ncols=4)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path

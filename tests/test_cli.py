@@ -63,3 +63,45 @@ def test_balance_with_g1(tmp_path):
     assert plan.robot.name == "g1"
     assert check_state(plan.robot, s.q, s.contacts, s.wrenches, s.tau).ok()
     assert {c.label for c in s.contacts} == {"step1/right", "rail_right/8", "rail_left/8"}
+
+
+def test_plan_command_writes_a_verifiable_plan(tmp_path, capsys):
+    """brlv-plan writes a (partial) plan whose every state passes the RNEA checks, the
+    Fig. 6 plot and the key-pose strip; its exit status says whether the goal was reached."""
+    from planner.cli import plan_main
+
+    code = plan_main(
+        [
+            "--scene",
+            "step_ladder",
+            "--torque-scale",
+            "1.0",
+            "--max-time",
+            "40",
+            "--out",
+            str(tmp_path),
+        ]
+    )
+    out = capsys.readouterr().out
+    assert code in (0, 1)
+    assert ("goal reached" in out) and (("yes" in out) == (code == 0))
+    plan = load_plan(tmp_path / "plan.json")
+    assert plan.states[0].phase == "initial" and len(plan.states) >= 1
+    for s in plan.states:
+        assert check_state(plan.robot, s.q, s.contacts, s.wrenches, s.tau).ok(), s
+    for name in ("brlv_per_limb.png", "key_poses.png"):
+        assert iio.imread(tmp_path / name).std() > 5
+
+
+def test_plan_command_bad_input(tmp_path):
+    """An unknown scene exits 2 with a message naming the valid ones, no traceback."""
+    r = subprocess.run(
+        [
+            sys.executable,
+            "-c",
+            "from planner.cli import plan_main; raise SystemExit(plan_main(['--scene', 'moon']))",
+        ],
+        capture_output=True,
+        text=True,
+    )
+    assert r.returncode == 2 and "step_ladder" in r.stderr and "Traceback" not in r.stderr
