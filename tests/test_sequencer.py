@@ -17,15 +17,35 @@ from scenes import Scene, make_scene
 
 @pytest.fixture(scope="module")
 def ladder_run() -> tuple[Scene, PlanResult]:
-    """The step ladder with tau_max = 1.0 x URDF effort.
+    """The step ladder 0.15 m from the start stance, tau_max = 1.0 x URDF effort.
 
     At the scene's 0.4 no zero-wrench hand reach is feasible for Talos (measured: free arm's
-    shoulder roll and elbow at 1.3-2.9 x their limits), so the run would stop at once.
+    shoulder roll and elbow at 1.2-2.9 x their limits), so the run would stop at once. From
+    the default base distance (0.42 m) the first foot cannot reach a tread while the other
+    stays on the floor; at 0.15 m both hands and the right foot move (about 3 s).
     """
-    scene = make_scene("step_ladder")
+    scene = make_scene("step_ladder", base_distance=0.15)
     robot = load_robot("talos", 1.0)
     cfg = SequencerConfig(max_backtracks=6, max_time=60.0)
     return scene, plan(scene, robot, config=cfg)
+
+
+def test_hands_grasp_before_a_foot_steps_onto_a_tread(ladder_run):
+    """Both hands take a ladder contact first, then the right foot leaves the floor for a tread.
+
+    With mass-scaled F_cst one foot alone is never BRLV-feasible, so a foot may only move
+    once both hands hold. This is the part of the climbing cycle that works today: the left
+    foot's remove (CoM over the tread foot) is not found yet, the IK stalls against the
+    near-zero clearances of the accepted states.
+    """
+    scene, res = ladder_run
+    recs = res.stats.transitions
+    assert len(recs) >= 3, res.reason
+    assert [r.limb for r in recs[:3]] == ["right_hand", "left_hand", "right_foot"]
+    assert {r.kind for r in recs[:2]} <= {"step", "rail"}
+    foot = scene.candidate(recs[2].candidate)
+    assert foot.kind == "step" and foot.position[2] >= 0.2 - 1e-9
+    assert all(max(r.brlv_max) <= 1.0 + 1e-6 for r in recs)
 
 
 def _same_pose(a, b) -> bool:
