@@ -54,9 +54,18 @@ has its normalised wrench bounded by ``1 - sigma`` or ``sigma``, so the load is 
 smoothly and the end samples reproduce the key poses' static distributions. Two limits
 decide feasibility:
 
-* instantaneous: ``|tau_j(t)| <= tau_max_j`` at every sample;
-* average: ``|avg_3s(tau_j)(t)| <= 0.7 tau_max_j`` where ``avg_3s`` is the mean over the
+* instantaneous: ``|tau_j(t)| <= tau_max_j / 0.7`` at every sample;
+* average: ``|avg_3s(tau_j)(t)| <= tau_max_j`` where ``avg_3s`` is the mean over the
   trailing window ``[t - 3 s, t]``.
+
+Here ``tau_max`` is the planner's limit (URDF effort x ``torque_scale``), the one the BRLV of
+the key poses respects. The paper says only that the average limit is 0.7 times the
+instantaneous one; we read the planner's ``tau_max`` as the *sustainable* (average) limit,
+since key poses are held, and the instantaneous limit as ``tau_max / 0.7``
+(:func:`instantaneous_robot`). With ``tau_max`` as the instantaneous limit instead, a key pose
+whose BRLV reaches 0.7 could never be held for 3 s: Talos's one-foot swing on the step ladder
+had no window at all, while with this reading it has one bounded below by the instantaneous
+and above by the average limit, as in the paper's Section IV-B.
 
 Average over a motion shorter than the window: the torque signal is extended by static holds
 of ``hold`` seconds before (the start key pose's torques) and after (the end key pose's), and
@@ -84,7 +93,7 @@ from planner.collision import _body_shape, _request, robot_shapes
 from planner.contact import ContactState
 from planner.exceptions import InfeasibleStance, InvalidInput, PlannerError
 from planner.ik import solve_ik
-from planner.robot import Robot
+from planner.robot import Robot, load_robot
 from planner.state import RobotState
 from planner.statics import (
     INEQ_TOL,
@@ -671,6 +680,11 @@ class Trajectory:
         )
 
 
+def instantaneous_robot(robot: Robot) -> Robot:
+    """``robot`` with the instantaneous torque limits ``tau_max / 0.7`` (module docstring)."""
+    return load_robot(robot.name, torque_scale=robot.torque_scale / AVERAGE_RATIO)
+
+
 def time_trajectory(
     robot: Robot,
     path: MotionPath,
@@ -698,6 +712,7 @@ def time_trajectory(
     sig, ds, dds = phase(s)
     m = robot.model
     data = m.createData()
+    fast = instantaneous_robot(robot)  # the motion's torque bounds
     k = len(path.contacts)
     Q = np.zeros((n, m.nq))
     V = np.zeros((n, m.nv))
@@ -714,7 +729,7 @@ def time_trajectory(
         A[i] = (dd * ds[i] ** 2 + dv * dds[i]) / duration**2
         try:
             sol = dynamic_wrenches(
-                robot, Q[i], V[i], A[i], path.contacts, solver,
+                fast, Q[i], V[i], A[i], path.contacts, solver,
                 wrench_bounds=path.wrench_bounds(sig[i]), data=data,
             )  # fmt: skip
         except InfeasibleStance:
@@ -751,8 +766,9 @@ def hold_trajectory(
     times = np.linspace(0.0, duration, n)
     contacts = tuple(c for c in state.contacts if _loaded(state, c.limb))
     sol = dynamic_wrenches(
-        robot, state.q, np.zeros(robot.model.nv), np.zeros(robot.model.nv), contacts, solver
-    )
+        instantaneous_robot(robot), state.q, np.zeros(robot.model.nv),
+        np.zeros(robot.model.nv), contacts, solver,
+    )  # fmt: skip
     arrays = (
         times,
         np.tile(state.q, (n, 1)),
@@ -813,9 +829,9 @@ class TorquePeaks:
 
     Attributes:
         duration: T [s].
-        instantaneous: ``max_t,j |tau_j| / tau_max_j`` [-] (``inf`` if some sample has no
-            wrenches within the contact limits).
-        average: ``max_t,j |avg_3s(tau_j)| / (0.7 tau_max_j)`` [-].
+        instantaneous: ``max_t,j |tau_j| / (tau_max_j / 0.7)`` [-] (``inf`` if some sample
+            has no wrenches within the contact limits).
+        average: ``max_t,j |avg_3s(tau_j)| / tau_max_j`` [-].
         contact_ok: every sample has wrenches within the contact limits.
         joint_instantaneous: joint name of the instantaneous peak.
         joint_average: joint name of the average peak.
@@ -841,9 +857,9 @@ def torque_peaks(robot: Robot, traj: Trajectory, *, hold: float = 0.0) -> Torque
     names = robot.joint_names
     if not ok:
         return TorquePeaks(traj.duration, np.inf, np.inf, False, "", "")
-    inst = np.abs(traj.tau) / robot.tau_max
+    inst = np.abs(traj.tau) / instantaneous_robot(robot).tau_max
     _, avg = moving_average(traj.times, traj.tau, AVERAGE_WINDOW, hold)
-    avgn = np.abs(avg) / (AVERAGE_RATIO * robot.tau_max)
+    avgn = np.abs(avg) / robot.tau_max
     ji = int(np.argmax(inst.max(axis=0)))
     ja = int(np.argmax(avgn.max(axis=0)))
     return TorquePeaks(
@@ -1007,7 +1023,7 @@ def plot_knee_torques(
             ax_a.plot(ta, avg, marker="." if len(ta) == 1 else None, label=lbl)
     for name in joints[:1]:
         lim = robot.tau_max[robot.joint_index(name)]
-        for ax, value in ((ax_i, lim), (ax_a, AVERAGE_RATIO * lim)):
+        for ax, value in ((ax_i, lim / AVERAGE_RATIO), (ax_a, lim)):
             ax.axhline(value, color="k", ls="--", lw=0.8)
             ax.axhline(-value, color="k", ls="--", lw=0.8)
     ax_a.set_ylabel("3 s average torque [N m]")

@@ -201,9 +201,10 @@ def test_moving_average_of_constant_and_short_signals():
 
 
 def test_timing_window_fast_instantaneous_slow_average():
-    """A too fast remove violates the instantaneous limit, a too slow one the 3 s average."""
+    """A too fast swing violates the instantaneous limit, a too slow one the 3 s average
+    (paper, Section IV-B), with a feasible window between."""
     _, robot, _ = climb_step_key_poses()
-    path = paths()[0]
+    path = paths()[1]  # remove -> reach: the right foot swings onto step 1
     fast = torque_peaks(robot, time_trajectory(robot, path, 0.3, samples=41))
     assert fast.instantaneous > 1.0
     timing = timing_window(robot, path, (0.3, 1.0, 2.0, 5.0, 10.0), samples=41, bisections=3)
