@@ -4,9 +4,11 @@ The robot and scene are a :class:`~planner.pybullet_world.PyBulletWorld` (own ``
 client, URDF inertias), stepped at ``timestep`` (1 kHz) with gravity. Control is torque-based
 and torque-limited:
 
-    tau = clip(tau_ff(t) + Kp (q_ref - q) + Kd (dq_ref - dq), -tau_max, tau_max)
+    tau = clip(tau_ff(t) + Kp (q_ref - q) + Kd (dq_ref - dq), -tau_inst, tau_inst)
 
-with ``tau_ff`` the trajectory's inverse-dynamics torques (the dynamic wrench QP), the default
+with ``tau_inst = tau_max / 0.7`` the instantaneous limit of the connector's timing model
+(:func:`planner.connector.instantaneous_robot`; the planner's ``tau_max`` is the sustainable
+one), ``tau_ff`` the trajectory's inverse-dynamics torques (the dynamic wrench QP), the default
 velocity motors disabled (``VELOCITY_CONTROL`` with zero force) and the torques applied with
 ``TORQUE_CONTROL`` (``forces=`` given explicitly). The gains of joint ``j`` are those of a
 critically damped second-order system of natural frequency ``omega`` on the joint's diagonal
@@ -47,7 +49,7 @@ import pybullet as p
 
 from planner.brlv import compute_brlv
 from planner.collision import DISTAL_JOINTS
-from planner.connector import Trajectory
+from planner.connector import Trajectory, instantaneous_robot
 from planner.contact import ContactState
 from planner.exceptions import InvalidInput
 from planner.pybullet_world import Camera, PyBulletWorld
@@ -100,7 +102,7 @@ class ExecutionReport:
         fall: the base fell (height drop or tilt beyond the thresholds).
         lost_grasp: limbs whose grasp was lost.
         max_slip: largest slip [m] per contact limb (planned contacts only).
-        peak_tau_ratio: ``max |tau_applied| / tau_max`` over time and joints [-].
+        peak_tau_ratio: ``max |tau_applied| / tau_inst`` over time and joints [-].
         saturation: fraction of recorded samples with some joint at its torque limit [-].
         peak_brlv: largest measured ``max |BRLV|`` [-].
         sim_time: simulated time [s]; wall_time: wall time of the run [s].
@@ -351,7 +353,7 @@ class Executor:
         inertia = np.diag(M)[6:]
         kp = inertia * cfg.omega**2
         kd = 2.0 * inertia * cfg.omega
-        tau_max = robot.tau_max
+        tau_max = instantaneous_robot(robot).tau_max  # the motors: tau_max / 0.7 (connector)
         tau_ff = np.nan_to_num(traj.tau) if cfg.feedforward else np.zeros_like(traj.tau)
         dt = cfg.timestep
         n_settle = round(cfg.settle / dt)

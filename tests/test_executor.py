@@ -44,8 +44,10 @@ def test_too_fast_motion_saturates_torques():
     tr = time_trajectory(robot, paths()[0], 0.3, dt=0.01)
     assert torque_peaks(robot, tr).instantaneous > 1.0  # the connector predicts it
     rep = execute(robot, tr, scene.bodies, ExecutorConfig(hold_after=0.3))
-    assert rep.peak_tau_ratio == 1.0 and rep.saturation > 0.5
-    assert rep.peak_tau_ratio >= hold_report().peak_tau_ratio
+    hold = hold_report()
+    # motors at their (instantaneous) limit in a good part of the motion; never in a hold
+    assert rep.peak_tau_ratio == 1.0 and rep.saturation > 0.2
+    assert hold.saturation == 0.0 and hold.peak_tau_ratio < 0.5
 
 
 def test_report_to_dict_is_json_and_gif_is_written(tmp_path):
