@@ -20,64 +20,14 @@ from planner.connector import (
     timing_window,
     torque_peaks,
 )
-from planner.contact import contact_from_candidate
-from planner.ik import solve_ik
-from planner.optimizer import OptimizerConfig, optimize_robot_state
-from planner.robot import GRAVITY, load_robot
-from planner.state import RobotState
+from planner.demos import first_step_key_poses
+from planner.robot import GRAVITY
 from planner.statics import optimize_brlv
 
 
-@cache
 def climb_step_key_poses(rung: int = 6):
-    """Talos's first climbing step on the step ladder: (scene, robot, 4 key poses).
-
-    initial (both feet on the floor, hands on ``rail_*/rung``) -> remove (right foot unloaded,
-    kept at its contact) -> reach (right foot on ``step1/right``, zero wrench) -> suspend.
-    """
-    from scenes import make_scene
-
-    scene = make_scene("step_ladder")
-    robot = load_robot("talos", scene.planner["torque_scale"])
-
-    def contact(limb, name):
-        return contact_from_candidate(limb, scene.candidate(name), robot.mass)
-
-    rh, lh = contact("right_hand", f"rail_right/{rung}"), contact("left_hand", f"rail_left/{rung}")
-    lf, rf0 = contact("left_foot", "floor/left/0"), contact("right_foot", "floor/right/0")
-    rf1 = contact("right_foot", "step1/right")
-    four, three = [rh, lh, rf0, lf], [rh, lh, lf]
-    model = robot.model
-    q = np.array(robot.q_reference)
-    q[0] += lf.position[0]
-    com = pin.centerOfMass(model, model.createData(), q).copy()
-    for bodies in ((), scene.bodies):  # seed without the bodies first, as cli.balance_problem
-        q = np.array(solve_ik(robot, four, com, q, bodies, max_iterations=300).q)
-    cfg = OptimizerConfig(max_iterations=20)
-    s0 = optimize_robot_state(robot, four, q, scene.bodies, config=cfg).state
-    # remove: the optimizer's CoM on three contacts, the foot kept on its contact by the IK
-    r1 = optimize_robot_state(robot, three, s0.q, scene.bodies, config=cfg).state
-    q1 = np.array(solve_ik(robot, four, r1.com, s0.q, scene.bodies, max_iterations=300).q)
-    sol = optimize_brlv(robot, q1, three)
-    com1 = pin.centerOfMass(model, model.createData(), q1).copy()
-    s1 = RobotState(
-        "remove", "right_foot", q1, com1, tuple(three), sol.wrenches, sol.tau, sol.brlv,
-        sol.feasible,
-    )  # fmt: skip
-    q2 = np.array(s1.q)
-    for bodies in ((), scene.bodies):
-        q2 = np.array(solve_ik(robot, [*three, rf1], s1.com, q2, bodies, max_iterations=300).q)
-    sol = optimize_brlv(robot, q2, three)
-    w2 = np.vstack([sol.wrenches, np.zeros((1, 6))])
-    com2 = pin.centerOfMass(model, model.createData(), q2).copy()
-    s2 = RobotState(
-        "reach", "right_foot", q2, com2, (*three, rf1), w2, sol.tau, sol.brlv, sol.feasible
-    )
-    s3 = optimize_robot_state(
-        robot, [*three, rf1], q2, scene.bodies, config=cfg, phase="suspend",
-        target_limb="right_foot",
-    ).state  # fmt: skip
-    return scene, robot, (s0, s1, s2, s3)
+    """Talos's first climbing step (see :func:`planner.demos.first_step_key_poses`)."""
+    return first_step_key_poses(rung)
 
 
 @cache
