@@ -159,3 +159,36 @@ def compute_brlv(
             name, limb.joints, _ro(tau_n[limb.tau_indices]), _ro(f), _ro(n), contact
         )
     return BRLV(MappingProxyType(loads), _ro(tau_n), robot.joint_names)
+
+
+def brlv_wrenches(
+    robot: Robot,
+    brlv: BRLV,
+    contacts: Sequence[ContactState],
+    jacobians: np.ndarray,
+    gamma: float = 1.0,
+) -> np.ndarray:
+    """Eq. 7: the BRLV of each contact mapped to a wrench, ``F_BRLV_i``.
+
+    ``F_BRLV_i = gamma (J_i^T)^+ tau_i + [f_i; n_i]`` with ``tau_i``, ``f_i``, ``n_i`` the
+    normalised BRLV elements of contact ``i`` and ``J_i`` its LOCAL contact Jacobian restricted
+    to the limb chain's joints (``^+``: pseudo-inverse, rcond 1e-6). Used by the CoM update
+    (Eq. 6) and the greedy selector's index ``a`` (Eq. 8).
+
+    Args:
+        robot: the robot (limb chains).
+        brlv: the state's BRLV.
+        contacts: the contacts, in the order of ``jacobians``.
+        jacobians: LOCAL contact Jacobians, shape (k, 6, nv).
+        gamma: gain of the torque term [-].
+
+    Returns:
+        shape (k, 6), each row in its contact frame [-] (normalised force and moment).
+    """
+    out = np.zeros((len(contacts), 6))
+    for i, c in enumerate(contacts):
+        load = brlv.limbs[c.limb]
+        J = jacobians[i][:, 6 + robot.limb(c.limb).tau_indices]  # (6, n) chain columns
+        out[i] = gamma * np.linalg.pinv(J.T, rcond=1e-6) @ load.tau
+        out[i] += np.concatenate([load.f, load.n])
+    return out

@@ -31,6 +31,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import pinocchio as pin
 
+from planner.brlv import brlv_wrenches
 from planner.contact import ContactState
 from planner.exceptions import InfeasibleStance, InvalidInput
 from planner.geometry import Body
@@ -180,15 +181,10 @@ def com_step(
     """
     delta = np.zeros(3)
     qp = solution.qp
-    for i, c in enumerate(qp.contacts):
-        load = solution.brlv.limbs[c.limb]
-        limb = robot.limb(c.limb)
-        J = qp.jacobians[i][:, 6 + limb.tau_indices]  # (6, n) chain columns, LOCAL
-        f_tau = gamma * np.linalg.pinv(J.T, rcond=1e-6) @ load.tau
-        f_brlv = f_tau + np.concatenate([load.f, load.n])
-        R = c.rotation
-        df = -R @ f_brlv[:3]
-        dn = -R @ f_brlv[3:]
+    f_brlv = brlv_wrenches(robot, solution.brlv, qp.contacts, qp.jacobians, gamma)
+    for c, fb in zip(qp.contacts, f_brlv, strict=True):
+        df = -c.rotation @ fb[:3]
+        dn = -c.rotation @ fb[3:]
         r = c.position - com
         delta[0] += -r[2] * df[0] + r[0] * df[2] - dn[1]
         delta[1] += -r[2] * df[1] + r[1] * df[2] + dn[0]

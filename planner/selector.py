@@ -39,6 +39,7 @@ from typing import Protocol, runtime_checkable
 import numpy as np
 import pinocchio as pin
 
+from planner.brlv import brlv_wrenches as eq7_wrenches
 from planner.robot import Robot
 from planner.state import RobotState
 from planner.statics import contact_jacobians
@@ -145,7 +146,7 @@ def brlv_wrenches(robot: Robot, state: RobotState, gamma: float = 1.0) -> np.nda
 
     ``tau_i``, ``f_i``, ``n_i`` are the normalised BRLV elements of contact ``i`` [-];
     ``J_i`` is its LOCAL contact Jacobian restricted to the limb chain's joints, ``^+`` the
-    pseudo-inverse (rcond 1e-6), the same map as :func:`planner.optimizer.com_step`.
+    pseudo-inverse (rcond 1e-6): :func:`planner.brlv.brlv_wrenches` at ``state``'s Jacobians.
 
     Returns:
         shape (k, 6), each row in its contact frame [-] (normalised force and moment).
@@ -153,14 +154,7 @@ def brlv_wrenches(robot: Robot, state: RobotState, gamma: float = 1.0) -> np.nda
     if not state.contacts:
         return np.zeros((0, 6))
     J_all = contact_jacobians(robot, state.q, state.contacts)
-    out = np.zeros((len(state.contacts), 6))
-    for i, c in enumerate(state.contacts):
-        load = state.brlv.limbs[c.limb]
-        limb = robot.limb(c.limb)
-        J = J_all[i][:, 6 + limb.tau_indices]
-        out[i] = gamma * np.linalg.pinv(J.T, rcond=1e-6) @ load.tau
-        out[i] += np.concatenate([load.f, load.n])
-    return out
+    return eq7_wrenches(robot, state.brlv, state.contacts, J_all, gamma)
 
 
 def total_wrench(state: RobotState, wrenches: np.ndarray, point=None) -> np.ndarray:
