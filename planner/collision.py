@@ -174,7 +174,7 @@ def robot_shapes(robot: Robot) -> RobotShapes:
     pin.forwardKinematics(m, data, np.array(robot.q_reference))
     tf = _transforms(shp, data)
     good, bad = [], []
-    req, res = _request(), coal.DistanceResult()
+    req, res = distance_request(), coal.DistanceResult()
     for a, b in pairs:
         res.clear()
         d = coal.distance(shp.shapes[a], tf[a], shp.shapes[b], tf[b], req, res)
@@ -194,7 +194,8 @@ def srdf_disabled_pairs(robot: Robot) -> set[frozenset[str]]:
     return {frozenset((e.get("link1"), e.get("link2"))) for e in root.iter("disable_collisions")}
 
 
-def _request() -> coal.DistanceRequest:
+def distance_request() -> coal.DistanceRequest:
+    """A coal distance request with signed distances (penetration depth when overlapping)."""
     req = coal.DistanceRequest()
     req.enable_signed_distance = True
     return req
@@ -208,7 +209,8 @@ def _transforms(shp: RobotShapes, data) -> list:
     return out
 
 
-def _body_shape(b):
+def body_shape(b):
+    """The coal shape of a scene body (box or cylinder), in the body's frame."""
     if isinstance(b, Box):
         return coal.Box(*b.size)
     if isinstance(b, Cylinder):
@@ -234,11 +236,11 @@ class CollisionChecker:
         self.model = robot.model
         self.bodies = tuple(bodies)
         self.shapes = robot_shapes(robot)
-        self._bshapes = [_body_shape(b) for b in self.bodies]
+        self._bshapes = [body_shape(b) for b in self.bodies]
         self._btf = [coal.Transform3s(b.rotation, b.position) for b in self.bodies]
         self._bpos = np.array([b.position for b in self.bodies]).reshape(-1, 3)
         self._brad = np.array([b.bounding_radius for b in self.bodies])
-        self._req = _request()
+        self._req = distance_request()
         self._data = self.model.createData()
         self.work_data = self.model.createData()
         # temporal coherence: lower bounds [m] on every pair's distance, kept valid by

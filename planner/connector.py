@@ -89,7 +89,7 @@ import pinocchio as pin
 from scipy.interpolate import CubicSpline
 
 from planner.brlv import compute_brlv
-from planner.collision import _body_shape, _request, robot_shapes
+from planner.collision import body_shape, distance_request, robot_shapes
 from planner.contact import ContactState
 from planner.exceptions import InfeasibleStance, InvalidInput, PlannerError
 from planner.ik import solve_ik
@@ -200,9 +200,9 @@ class _LimbShapes:
         self.shapes = [shp.shapes[i] for i in idx]
         self.cMs = [oMc.actInv(d.oMi[int(shp.joints[i])] * shp.placements[i]) for i in idx]
         self.bodies = tuple(bodies)
-        self.bshapes = [_body_shape(b) for b in self.bodies]
+        self.bshapes = [body_shape(b) for b in self.bodies]
         self.btf = [coal.Transform3s(b.rotation, b.position) for b in self.bodies]
-        self.req = _request()
+        self.req = distance_request()
 
     def clearance(self, position, rotation, skip: Sequence[int] = ()):
         """``(distance [m], unit direction away from the nearest body, body index)``."""

@@ -192,8 +192,8 @@ class Executor:
         self.world = PyBulletWorld(robot, bodies, timestep=self.config.timestep)
         self.client = self.world.client
         self.rid = self.world.robot_id
-        self._joints = list(self.world._pb_joints)
-        self._qidx = np.array(self.world._q_indices)
+        self._joints = list(self.world.joint_indices)
+        self._qidx = np.array(self.world.q_indices)
         self._constraints: dict[str, int] = {}
         self.grasp_joint = p.JOINT_FIXED if self.config.grasp == "fixed" else p.JOINT_POINT2POINT
         c = self.client

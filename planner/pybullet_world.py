@@ -480,6 +480,18 @@ class PyBulletWorld:
         return best
 
     @property
+    def joint_indices(self) -> tuple[int, ...]:
+        """PyBullet joint indices of the actuated joints, in Pinocchio's order."""
+        return tuple(self._pb_joints)
+
+    @property
+    def q_indices(self) -> np.ndarray:
+        """Indices in a Pinocchio configuration of those joints' angles (read-only)."""
+        out = np.array(self._q_indices)
+        out.setflags(write=False)
+        return out
+
+    @property
     def self_collision_pairs(self) -> tuple[tuple[str, str], ...]:
         """Link pairs checked by :meth:`self_collision_distance` (URDF link names)."""
         return tuple((self.link_names[a + 1], self.link_names[b + 1]) for a, b in self._self_pairs)
