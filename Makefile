@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-dev
 
-.PHONY: setup demo test lint format bench scene-pictures clean
+.PHONY: setup demo test lint format bench bench-all scene-pictures clean
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -30,9 +30,13 @@ format: $(STAMP)
 	$(BIN)/ruff check --fix .
 	$(BIN)/ruff format .
 
-## speed benchmarks (print tables)
+## speed benchmarks (print tables): the ladder balance; bench-all adds IK and execution
 bench: $(STAMP)
 	$(BIN)/python bench/bench_optimizer.py
+
+bench-all: bench
+	$(BIN)/python bench/bench_ik.py
+	$(BIN)/python bench/bench_execution.py
 
 ## pictures of every scene with Talos in its start state (docs/img/scene_*.png)
 scene-pictures: $(STAMP)
