@@ -88,7 +88,6 @@ import numpy as np
 import pinocchio as pin
 from scipy.interpolate import CubicSpline
 
-from planner.brlv import compute_brlv
 from planner.collision import body_shape, distance_request, robot_shapes
 from planner.contact import ContactState
 from planner.exceptions import InfeasibleStance, InvalidInput, PlannerError
@@ -96,12 +95,10 @@ from planner.ik import solve_ik
 from planner.robot import Robot, load_robot
 from planner.state import RobotState
 from planner.statics import (
-    INEQ_TOL,
     WrenchQP,
     WrenchSolution,
     build_wrench_qp,
-    check_solver,
-    solve_wrench_qp,
+    optimize_brlv,
 )
 
 #: Length of the moving-average window of the average torque limit [s] (paper: 3 s).
@@ -602,31 +599,19 @@ def dynamic_wrenches(
     Raises:
         InfeasibleStance: no wrenches within the contact limits produce the motion.
     """
-    check_solver(solver)
-    kw = dict(torque_weight=torque_weight, wrench_bounds=wrench_bounds, data=data)
-    qp = build_dynamic_wrench_qp(robot, q, dq, ddq, contacts, torque_limits=True, **kw)
-    x, eq, viol, t = solve_wrench_qp(qp, solver, robot)
-    relaxed = False
-    if x is None:
-        qp = build_dynamic_wrench_qp(robot, q, dq, ddq, contacts, torque_limits=False, **kw)
-        x, eq, viol, t2 = solve_wrench_qp(qp, solver, robot)
-        t += t2
-        relaxed = True
-        if x is None:
-            raise InfeasibleStance(
-                f"no contact wrenches within the contact limits produce this motion (solver "
-                f"{solver}, eq residual {eq:.3g} N, violation {viol:.3g})",
-                qp.problem,
-                None,
-            )
-    F = x * qp.f_max
-    tau = qp.g_act - qp.JT_act @ F
-    brlv = compute_brlv(robot, tau, contacts, F.reshape(-1, 6))
-    feasible = (not relaxed) and brlv.feasible(tol=INEQ_TOL)
-    wrenches = F.reshape(-1, 6)
-    wrenches.setflags(write=False)
-    tau.setflags(write=False)
-    return WrenchSolution(wrenches, tau, brlv, feasible, relaxed, solver, eq, viol, t, qp)
+    q = robot.check_configuration(q)
+    data = data if data is not None else robot.model.createData()
+    b = pin.rnea(robot.model, data, q, np.asarray(dq, float), np.asarray(ddq, float)).copy()
+    return optimize_brlv(
+        robot,
+        q,
+        contacts,
+        solver,
+        torque_weight=torque_weight,
+        data=data,
+        generalized_force=b,
+        wrench_bounds=wrench_bounds,
+    )
 
 
 # -- timed trajectory -------------------------------------------------------------------------

@@ -322,6 +322,8 @@ def optimize_brlv(
     relax: bool = True,
     data=None,
     jacobians: np.ndarray | None = None,
+    generalized_force: np.ndarray | None = None,
+    wrench_bounds: np.ndarray | None = None,
 ) -> WrenchSolution:
     """Contact wrenches minimising the BRLV norm at fixed ``q`` (paper's ``optimize_brlv``).
 
@@ -335,6 +337,8 @@ def optimize_brlv(
             ``feasible=False`` instead of raising.
         data: optional Pinocchio data to reuse.
         jacobians: optional precomputed LOCAL contact Jacobians (k, 6, nv).
+        generalized_force, wrench_bounds: see :func:`build_wrench_qp` (the connector passes
+            the inverse dynamics of a motion and the load hand-over bounds).
 
     Raises:
         SolverNotFound: ``solver`` is not installed.
@@ -342,6 +346,7 @@ def optimize_brlv(
             problem is infeasible and ``relax`` is False).
     """
     check_solver(solver)
+    extra = {"generalized_force": generalized_force, "wrench_bounds": wrench_bounds}
     qp = build_wrench_qp(
         robot,
         q,
@@ -350,6 +355,7 @@ def optimize_brlv(
         torque_limits=True,
         data=data,
         jacobians=jacobians,
+        **extra,
     )
     x, t = _solve(qp, solver)
     ok, eq, viol = _check(qp, x, robot)
@@ -370,6 +376,7 @@ def optimize_brlv(
             torque_limits=False,
             data=data,
             jacobians=qp.jacobians,
+            **extra,
         )
         x, t2 = _solve(qp, solver)
         t += t2
