@@ -47,7 +47,7 @@ import pinocchio as pin
 
 from planner.brlv import compute_brlv
 from planner.contact import ContactState, contact_from_candidate
-from planner.exceptions import InfeasibleStance, PlannerError
+from planner.exceptions import InfeasibleStance, InvalidInput, PlannerError
 from planner.ik import solve_ik
 from planner.optimizer import OptimizerConfig, com_step, merit, optimize_robot_state
 from planner.plan_io import Plan
@@ -213,6 +213,7 @@ class _Frame:
     choice: RankedCandidate | None = None
     reach: RobotState | None = None
     suspend: RobotState | None = None
+    committed_once: bool = False
 
 
 def _excluded(frame: _Frame) -> tuple[str, ...]:
@@ -436,32 +437,14 @@ class _Sequencer:
         )
         return list(self.selector.rank(state, limb, self.scene.candidates_for(limb), ctx))
 
-    def try_reach(self, frame: _Frame, depth: int) -> bool:
-        """Try ``frame``'s alternatives in order; on success fill reach and suspend."""
-        while frame.alternatives and len(frame.tried) < self.cfg.max_candidates:
-            rc = frame.alternatives.pop(0)
-            frame.tried.append(rc.name)
-            reach = self.reach(frame.remove, frame.limb, rc.candidate)
-            log.debug(
-                "%.1fs reach %s -> %s: %s",
-                self.elapsed(),
-                frame.limb,
-                rc.name,
-                f"max|BRLV| {reach.brlv_max:.3f}" if reach else self.last_reason,
-            )
-            if reach is not None:
-                frame.choice, frame.reach = rc, reach
-                frame.suspend = self.suspend(reach, frame.limb)
-                return True
-            frame.failure = self.last_failure
-            if self.last_failure is not None:  # reselect with the failure BRLV
-                frame.alternatives = self.rank(
-                    frame.remove, frame.limb, self.last_failure, _excluded(frame), depth
-                )
-        return False
+    def keep_deepest(self, frames: list[_Frame]) -> None:
+        """Remember the deepest committed sequence (the partial plan on failure)."""
+        if len(frames) > len(self.deepest):
+            self.deepest = [replace(f, tried=list(f.tried)) for f in frames]
 
-    # -- search ----------------------------------------------------------------------------
-    def run(self) -> tuple[RobotState | None, list[_Frame], bool, str]:
+    # -- start -----------------------------------------------------------------------------
+    def start_state(self) -> RobotState | None:
+        """Algorithm 1 on the scene's start stance (``None``: infeasible, reason kept)."""
         cfg = self.cfg
         stance = self.scene.stance(cfg.start_stance)
         contacts = [
@@ -477,87 +460,371 @@ class _Sequencer:
                 axis=0,
             )
             q0[:3] += np.mean(feet, axis=0) - ref
-        frames: list[_Frame] = []
+        return self.optimize(contacts, q0, None, "initial", None)
+
+
+@dataclass(frozen=True)
+class Decision:
+    """A pending choice of the search: which candidate the limb should try to reach next.
+
+    Attributes:
+        limb: the limb being placed.
+        transition: index of the transition (0-based; the plan's states ``3 t + 1 .. 3 t + 3``).
+        remove: the remove state the reach starts from (the limb unloaded or free).
+        alternatives: the candidates still open, in the selector's order (re-ranked with the
+            failure BRLV after a failed attempt, as the sequencer does).
+        tried: candidate names already tried at this transition, in order.
+        attempts_left: reach attempts left at this transition (``max_candidates`` budget).
+        reopened: the transition was reopened by a backtrack.
+    """
+
+    limb: str
+    transition: int
+    remove: RobotState = field(repr=False)
+    alternatives: tuple[RankedCandidate, ...]
+    tried: tuple[str, ...]
+    attempts_left: int
+    reopened: bool
+
+
+@dataclass(frozen=True)
+class Attempt:
+    """Outcome of :meth:`PlannerSession.attempt`.
+
+    Attributes:
+        limb: the limb; candidate: the candidate tried.
+        reached: the reach was BRLV-feasible and the transition was committed.
+        reason: why the reach failed ("" if reached).
+        backtracks: backtracks performed after the attempt (before the next decision).
+        transitions: committed transitions after the attempt (and any backtrack).
+    """
+
+    limb: str
+    candidate: str
+    reached: bool
+    reason: str
+    backtracks: int
+    transitions: int
+
+
+class PlannerSession:
+    """The motion sequencer as a step-wise search (what :func:`plan` runs, one choice at a time).
+
+    The search runs by itself between *decisions*: after each committed transition it picks
+    the next limb of the cyclic order that has candidates, computes its remove state, ranks
+    its candidates and stops at a :class:`Decision`; a remove that fails backtracks at once
+    (paper, Section III-B). :meth:`attempt` tries one of the open alternatives; :func:`plan`
+    always tries the first (the selector's choice), :mod:`brlv_gym` lets a policy choose.
+    A failed attempt leaves the committed plan unchanged; when a transition has no
+    alternative (or attempt) left, the search backtracks to the previous transition and
+    continues its own alternatives there, re-ranked with the failure BRLV.
+
+    Budgets spent, the goal reached or backtracking exhausted end the search (``done``);
+    nothing raises for an infeasible scene.
+
+    Args:
+        scene: a :class:`scenes.Scene`.
+        robot: robot profile (its ``torque_scale`` should be the scene's).
+        selector: contact-state selector; default :func:`default_selector` of the scene.
+        config: sequencer parameters.
+    """
+
+    def __init__(
+        self,
+        scene,
+        robot: Robot,
+        *,
+        selector: ContactSelector | None = None,
+        config: SequencerConfig | None = None,
+    ):
+        self.config = config or SequencerConfig()
+        self.selector = selector or default_selector(scene, self.config)
+        self.scene, self.robot = scene, robot
+        self._seq = _Sequencer(scene, robot, self.selector, self.config)
+        self._frames: list[_Frame] = []
+        self._pending: _Frame | None = None
+        self._initial: RobotState | None = None
+        self._current: RobotState | None = None
+        self._cursor = 0
+        self._limb = ""  # the limb whose failure started the current backtrack
+        self._started = self._done = self._success = False
+        self._reason = "not started"
+
+    # -- public state ----------------------------------------------------------------------
+    @property
+    def done(self) -> bool:
+        """The search has ended (goal, budget, or backtracking exhausted)."""
+        return self._done
+
+    @property
+    def success(self) -> bool:
+        return self._success
+
+    @property
+    def reason(self) -> str:
+        """Why the search ended ("" while it runs)."""
+        return self._reason if self._done else ""
+
+    @property
+    def initial(self) -> RobotState | None:
+        """The optimised start state (``None`` before :meth:`start` or if infeasible)."""
+        return self._initial
+
+    @property
+    def current(self) -> RobotState | None:
+        """The last committed state (the suspend of the last transition, or the start)."""
+        return self._frames[-1].suspend if self._frames else self._initial
+
+    @property
+    def states(self) -> tuple[RobotState, ...]:
+        """The committed states: start, then remove, reach, suspend of every transition."""
+        out = [] if self._initial is None else [self._initial]
+        for f in self._frames:
+            out += [f.remove, f.reach, f.suspend]
+        return tuple(out)
+
+    @property
+    def transitions(self) -> int:
+        return len(self._frames)
+
+    @property
+    def backtracks(self) -> int:
+        return self._seq.backtracks
+
+    @property
+    def optimizer_calls(self) -> int:
+        return self._seq.optimizer_calls
+
+    @property
+    def states_generated(self) -> int:
+        return self._seq.generated
+
+    @property
+    def elapsed(self) -> float:
+        """Wall time since the session was created [s]."""
+        return self._seq.elapsed()
+
+    @property
+    def com0(self) -> np.ndarray | None:
+        """CoM of the start state [m], world (the goal height is measured from it)."""
+        return None if self._seq.com0 is None else np.array(self._seq.com0)
+
+    @property
+    def target_direction(self) -> np.ndarray:
+        return np.array(self._seq.d)
+
+    def goal_height(self) -> float | None:
+        """The goal's CoM displacement along the target direction [m] (``None``: no height)."""
+        c = self.config
+        return c.goal_height if c.goal_height is not None else self.scene.goal.get("height")
+
+    @property
+    def decision(self) -> Decision | None:
+        """The pending choice (``None`` when the search is done or not started)."""
+        f = self._pending
+        if f is None or self._done:
+            return None
+        return Decision(
+            limb=f.limb,
+            transition=len(self._frames),
+            remove=f.remove,
+            alternatives=tuple(f.alternatives),
+            tried=tuple(f.tried),
+            attempts_left=self.config.max_candidates - len(f.tried),
+            reopened=f.committed_once,
+        )
+
+    # -- driving the search ----------------------------------------------------------------
+    def start(self) -> None:
+        """Optimise the start state and run to the first decision (or the end)."""
+        if self._started:
+            raise PlannerError("the session has already started")
+        self._started = True
+        seq = self._seq
         try:
-            initial = self.optimize(contacts, q0, None, "initial", None)
+            initial = seq.start_state()
         except _Budget as e:
-            return None, frames, False, str(e)
+            self._finish(False, str(e))
+            return
         if initial is None:
-            return None, frames, False, f"start stance infeasible: {self.last_reason}"
-        self.com0 = np.asarray(initial.com)
-        current, cursor, skipped = initial, 0, 0
-        n = len(cfg.limb_order)
-        try:
-            while True:
-                if self.goal_reached(current):
-                    return initial, frames, True, "goal reached"
-                self.check_budget()
-                limb = cfg.limb_order[cursor % n]
-                if not self.rank(current, limb, transition=len(frames)):
-                    skipped += 1
-                    cursor += 1
-                    if skipped >= n:
-                        return initial, frames, False, "no limb has a useful candidate"
-                    continue
-                skipped = 0
-                remove, removed = self.remove(current, limb)
-                log.debug(
-                    "%.1fs remove %s: %s",
-                    self.elapsed(),
-                    limb,
-                    f"max|BRLV| {remove.brlv_max:.3f}" if remove else self.last_reason,
+            self._finish(False, f"start stance infeasible: {seq.last_reason}")
+            return
+        self._initial = initial
+        seq.com0 = np.asarray(initial.com)
+        self._guarded(self._advance)
+
+    def attempt(self, index: int = 0) -> Attempt:
+        """Try to reach the open alternative ``index`` of :attr:`decision`.
+
+        On success the transition (remove, reach, suspend) is committed and the search runs to
+        the next decision; on failure the candidate is closed, the others are re-ranked with
+        the failure BRLV, and the search backtracks if none (or no attempt) is left.
+
+        Raises:
+            PlannerError: no decision is pending (not started, or done).
+            InvalidInput: ``index`` is not an open alternative.
+        """
+        frame = self._pending
+        if frame is None or self._done:
+            raise PlannerError("no decision is pending (the search is done or not started)")
+        n = len(frame.alternatives)
+        if isinstance(index, bool) or not isinstance(index, (int, np.integer)):
+            raise InvalidInput("index", index, "must be an integer")
+        if not 0 <= index < n:
+            raise InvalidInput("index", index, f"must be in [0, {n}) (open alternatives)")
+        seq = self._seq
+        bt0 = seq.backtracks
+        rc = frame.alternatives[int(index)]
+        reached, reason = False, ""
+
+        def go():
+            nonlocal reached, reason
+            frame.alternatives.pop(int(index))
+            frame.tried.append(rc.name)
+            reach = seq.reach(frame.remove, frame.limb, rc.candidate)
+            log.debug(
+                "%.1fs reach %s -> %s: %s",
+                seq.elapsed(),
+                frame.limb,
+                rc.name,
+                f"max|BRLV| {reach.brlv_max:.3f}" if reach else seq.last_reason,
+            )
+            if reach is not None:
+                reached = True
+                frame.choice, frame.reach = rc, reach
+                frame.suspend = seq.suspend(reach, frame.limb)
+                frame.committed_once = True
+                self._frames.append(frame)
+                seq.keep_deepest(self._frames)
+                self._pending = None
+                self._cursor = frame.cursor + 1
+                self._advance()
+                return
+            reason = seq.last_reason
+            frame.failure = seq.last_failure
+            if seq.last_failure is not None:  # reselect with the failure BRLV
+                frame.alternatives = seq.rank(
+                    frame.remove,
+                    frame.limb,
+                    seq.last_failure,
+                    _excluded(frame),
+                    len(self._frames),
                 )
-                frame = None
-                if remove is not None:
-                    left = current.contact(limb)
-                    origin = left.label if left is not None else ""
-                    frame = _Frame(
-                        limb,
-                        cursor,
-                        current,
-                        remove,
-                        removed,
-                        self.rank(remove, limb, excluded=(origin,), transition=len(frames)),
-                        origin=origin,
-                    )
-                    if self.try_reach(frame, len(frames)):
-                        frames.append(frame)
-                        self.keep_deepest(frames)
-                        current, cursor = frame.suspend, cursor + 1
-                        continue
-                    failure = frame.failure
-                else:
-                    failure = self.last_failure
-                resumed = self.backtrack(frames, failure)
-                if resumed is None:
-                    what = f"{limb}: {self.last_reason}"
-                    return initial, frames, False, f"backtracking exhausted ({what})"
-                self.keep_deepest(frames)
-                current, cursor = resumed.suspend, resumed.cursor + 1
+            if not self._open(frame):
+                self._pending = None
+                self._backtrack(frame.failure)
+
+        self._guarded(go)
+        return Attempt(
+            frame.limb, rc.name, reached, reason, seq.backtracks - bt0, len(self._frames)
+        )
+
+    def run(self) -> PlanResult:
+        """Start if needed and always try the first alternative until done (:func:`plan`)."""
+        if not self._started:
+            self.start()
+        while not self._done:
+            self.attempt(0)
+        return self.result()
+
+    # -- internals -------------------------------------------------------------------------
+    def _finish(self, success: bool, reason: str) -> None:
+        self._done, self._success, self._reason = True, success, reason
+        self._pending = None
+
+    def _guarded(self, fn) -> None:
+        try:
+            fn()
         except _Budget as e:
-            return initial, frames, False, str(e)
+            self._finish(False, str(e))
 
-    def keep_deepest(self, frames: list[_Frame]) -> None:
-        """Remember the deepest committed sequence (the partial plan on failure)."""
-        if len(frames) > len(self.deepest):
-            self.deepest = [replace(f, tried=list(f.tried)) for f in frames]
+    def _open(self, frame: _Frame) -> bool:
+        """Make ``frame`` the pending decision if it has an alternative and attempts left."""
+        if frame.alternatives and len(frame.tried) < self.config.max_candidates:
+            self._pending = frame
+            return True
+        return False
 
-    def backtrack(self, frames: list[_Frame], failure: RobotState | None) -> _Frame | None:
-        """Pop transitions until one reaches another candidate; ``None`` if none does."""
+    def _advance(self) -> None:
+        """From the committed state, run to the next decision, or end the search."""
+        seq, cfg = self._seq, self.config
+        n, skipped = len(cfg.limb_order), 0
+        while True:
+            current = self.current
+            if seq.goal_reached(current):
+                self._finish(True, "goal reached")
+                return
+            seq.check_budget()
+            limb = cfg.limb_order[self._cursor % n]
+            if not seq.rank(current, limb, transition=len(self._frames)):
+                skipped += 1
+                self._cursor += 1
+                if skipped >= n:
+                    self._finish(False, "no limb has a useful candidate")
+                    return
+                continue
+            skipped = 0
+            self._limb = limb
+            remove, removed = seq.remove(current, limb)
+            log.debug(
+                "%.1fs remove %s: %s",
+                seq.elapsed(),
+                limb,
+                f"max|BRLV| {remove.brlv_max:.3f}" if remove else seq.last_reason,
+            )
+            if remove is None:
+                self._backtrack(seq.last_failure)
+                return
+            left = current.contact(limb)
+            origin = left.label if left is not None else ""
+            frame = _Frame(
+                limb,
+                self._cursor,
+                current,
+                remove,
+                removed,
+                seq.rank(remove, limb, excluded=(origin,), transition=len(self._frames)),
+                origin=origin,
+            )
+            if self._open(frame):
+                return
+            self._backtrack(frame.failure)
+            return
+
+    def _backtrack(self, failure: RobotState | None) -> None:
+        """Pop transitions until one has an open alternative (pending), else end the search."""
+        seq, frames = self._seq, self._frames
         while frames:
-            self.backtracks += 1
-            self.check_budget()
+            seq.backtracks += 1
+            seq.check_budget()
             frame = frames.pop()
             frame.reach = frame.suspend = frame.choice = None
             load = failure if failure is not None else frame.remove
-            frame.alternatives = self.rank(
+            frame.alternatives = seq.rank(
                 frame.remove, frame.limb, load, _excluded(frame), len(frames)
             )
-            if self.try_reach(frame, len(frames)):
-                frames.append(frame)
-                return frame
+            if self._open(frame):
+                return
             failure = frame.failure
-        return None
+        self._finish(False, f"backtracking exhausted ({self._limb}: {seq.last_reason})")
+
+    def result(self) -> PlanResult:
+        """The plan (on success) or the deepest partial plan, with statistics."""
+        if not self._done:
+            raise PlannerError("the search is not done")
+        frames = self._frames if self._success else self._seq.deepest
+        return _result(self._seq, self._initial, frames, self._success, self._reason)
+
+
+def default_selector(scene, config: SequencerConfig | None = None) -> GreedySelector:
+    """The greedy selector (Eq. 8) with the scene's ``alpha``, ``beta``, ``gamma``."""
+    cfg = config or SequencerConfig()
+    p = scene.planner
+    return GreedySelector(
+        alpha=float(p.get("alpha", 1.4)),
+        beta=float(p.get("beta", 1.0)),
+        gamma=float(p.get("gamma", cfg.optimizer.gamma)),
+    )
 
 
 def plan(
@@ -581,17 +848,12 @@ def plan(
         The result; ``success`` is False with a ``reason`` (and a partial plan) when no plan
         was found within the budgets. Infeasible scenes do not raise.
     """
-    cfg = config or SequencerConfig()
-    p = scene.planner
-    sel = selector or GreedySelector(
-        alpha=float(p.get("alpha", 1.4)),
-        beta=float(p.get("beta", 1.0)),
-        gamma=float(p.get("gamma", cfg.optimizer.gamma)),
-    )
-    seq = _Sequencer(scene, robot, sel, cfg)
-    initial, frames, success, reason = seq.run()
-    if not success:
-        frames = seq.deepest
+    return PlannerSession(scene, robot, selector=selector, config=config).run()
+
+
+def _result(seq: _Sequencer, initial, frames, success: bool, reason: str) -> PlanResult:
+    """The :class:`PlanResult` of a finished search."""
+    scene, robot, cfg, sel = seq.scene, seq.robot, seq.cfg, seq.selector
     states: list[RobotState] = []
     if initial is not None:
         states.append(initial)
@@ -652,4 +914,14 @@ def plan(
     )
 
 
-__all__ = ["PlanResult", "PlanStats", "SequencerConfig", "TransitionRecord", "plan"]
+__all__ = [
+    "Attempt",
+    "Decision",
+    "PlanResult",
+    "PlanStats",
+    "PlannerSession",
+    "SequencerConfig",
+    "TransitionRecord",
+    "default_selector",
+    "plan",
+]
