@@ -497,6 +497,8 @@ class Attempt:
         reason: why the reach failed ("" if reached).
         backtracks: backtracks performed after the attempt (before the next decision).
         transitions: committed transitions after the attempt (and any backtrack).
+        states: on success the transition's (before, remove, reach, suspend) states (kept
+            even if a backtrack right after the attempt pops the transition), else ``()``.
     """
 
     limb: str
@@ -505,6 +507,7 @@ class Attempt:
     reason: str
     backtracks: int
     transitions: int
+    states: tuple[RobotState, ...] = field(default=(), repr=False)
 
 
 class PlannerSession:
@@ -547,7 +550,7 @@ class PlannerSession:
         self._current: RobotState | None = None
         self._cursor = 0
         self._limb = ""  # the limb whose failure started the current backtrack
-        self._started = self._done = self._success = False
+        self._started = self._done = self._success = self._budget_spent = False
         self._reason = "not started"
 
     # -- public state ----------------------------------------------------------------------
@@ -564,6 +567,11 @@ class PlannerSession:
     def reason(self) -> str:
         """Why the search ended ("" while it runs)."""
         return self._reason if self._done else ""
+
+    @property
+    def budget_spent(self) -> bool:
+        """The search ended because a budget (states, backtracks, time) was spent."""
+        return self._budget_spent
 
     @property
     def initial(self) -> RobotState | None:
@@ -644,6 +652,7 @@ class PlannerSession:
         try:
             initial = seq.start_state()
         except _Budget as e:
+            self._budget_spent = True
             self._finish(False, str(e))
             return
         if initial is None:
@@ -675,10 +684,10 @@ class PlannerSession:
         seq = self._seq
         bt0 = seq.backtracks
         rc = frame.alternatives[int(index)]
-        reached, reason = False, ""
+        reached, reason, states = False, "", ()
 
         def go():
-            nonlocal reached, reason
+            nonlocal reached, reason, states
             frame.alternatives.pop(int(index))
             frame.tried.append(rc.name)
             reach = seq.reach(frame.remove, frame.limb, rc.candidate)
@@ -694,6 +703,7 @@ class PlannerSession:
                 frame.choice, frame.reach = rc, reach
                 frame.suspend = seq.suspend(reach, frame.limb)
                 frame.committed_once = True
+                states = (frame.before, frame.remove, frame.reach, frame.suspend)
                 self._frames.append(frame)
                 seq.keep_deepest(self._frames)
                 self._pending = None
@@ -716,7 +726,7 @@ class PlannerSession:
 
         self._guarded(go)
         return Attempt(
-            frame.limb, rc.name, reached, reason, seq.backtracks - bt0, len(self._frames)
+            frame.limb, rc.name, reached, reason, seq.backtracks - bt0, len(self._frames), states
         )
 
     def run(self) -> PlanResult:
@@ -736,6 +746,7 @@ class PlannerSession:
         try:
             fn()
         except _Budget as e:
+            self._budget_spent = True
             self._finish(False, str(e))
 
     def _open(self, frame: _Frame) -> bool:
@@ -807,6 +818,15 @@ class PlannerSession:
                 return
             failure = frame.failure
         self._finish(False, f"backtracking exhausted ({self._limb}: {seq.last_reason})")
+
+    def snapshot(self) -> PlanResult:
+        """The committed plan as it stands now (also while the search runs), as a result.
+
+        ``plan`` is set only if the search succeeded; ``partial`` holds the committed
+        states (``None`` before the start state exists).
+        """
+        reason = self._reason if self._done else "search in progress"
+        return _result(self._seq, self._initial, self._frames, self._success, reason)
 
     def result(self) -> PlanResult:
         """The plan (on success) or the deepest partial plan, with statistics."""

@@ -1,0 +1,106 @@
+"""Playing key-pose sequences in PyBullet: connect, time and execute consecutive key poses.
+
+For each pair of consecutive key poses ``(a, b)`` of a plan: the collision-free whole-body
+path (:func:`planner.connector.connect`), its feasible duration window under the
+instantaneous and 3 s average torque limits (:func:`planner.connector.timing_window`), and
+its execution in PyBullet (:class:`planner.executor.Executor`) at the window's middle (or at
+``fallback_duration`` [s] when no window exists, so that PyBullet shows what happens). Each
+segment starts from its planned first configuration (the executor resets the robot), so a
+segment's failure does not hide the next one's result.
+
+Used by :mod:`brlv_gym` (``execute="pybullet"``) and ``brlv-plan --execute``.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+from planner.connector import connect, time_trajectory, timing_window
+from planner.exceptions import PlannerError
+from planner.executor import ExecutionReport, Executor
+from planner.robot import Robot
+from planner.state import RobotState
+
+
+@dataclass(frozen=True)
+class SegmentResult:
+    """One executed segment between two key poses.
+
+    Attributes:
+        start_phase, end_phase: phases of the two key poses (e.g. ``"reach" -> "suspend"``).
+        limb: the limb moved by the transition (``end``'s target limb).
+        window: feasible duration window ``(t_min, t_max)`` [s], ``None`` if none exists.
+        duration: duration executed [s].
+        success: timed feasibly and executed without fall, lost grasp or excess slip.
+        reason: what failed ("" on success).
+        report: the executor's report (``None`` if the path could not be built).
+    """
+
+    start_phase: str
+    end_phase: str
+    limb: str | None
+    window: tuple[float, float] | None
+    duration: float
+    success: bool
+    reason: str
+    report: ExecutionReport | None = field(default=None, repr=False)
+
+    def to_dict(self) -> dict:
+        """Plain data (the executor report without its time series)."""
+        return {
+            "transition": f"{self.start_phase}->{self.end_phase}",
+            "limb": self.limb,
+            "window": list(self.window) if self.window else None,
+            "duration": self.duration,
+            "success": self.success,
+            "reason": self.reason,
+            "execution": self.report.to_dict(series=False) if self.report else None,
+        }
+
+
+def execute_segment(
+    executor: Executor,
+    robot: Robot,
+    a: RobotState,
+    b: RobotState,
+    bodies: Sequence = (),
+    *,
+    fallback_duration: float = 2.0,
+    dt: float = 0.01,
+) -> SegmentResult:
+    """Connect, time and execute the motion from key pose ``a`` to ``b`` (module docstring)."""
+    try:
+        path = connect(robot, a, b, bodies)
+    except PlannerError as e:
+        return SegmentResult(a.phase, b.phase, b.target_limb, None, 0.0, False, f"connect: {e}")
+    timing = timing_window(robot, path)
+    window = (float(timing.t_min), float(timing.t_max)) if timing.feasible else None
+    duration = 0.5 * (window[0] + window[1]) if window else float(fallback_duration)
+    report = executor.execute(time_trajectory(robot, path, duration, dt=dt))
+    ok = window is not None and report.success
+    reason = "" if ok else ("no feasible duration" if window is None else report.reason)
+    return SegmentResult(a.phase, b.phase, b.target_limb, window, duration, ok, reason, report)
+
+
+def execute_states(
+    executor: Executor,
+    robot: Robot,
+    states: Sequence[RobotState],
+    bodies: Sequence = (),
+    *,
+    stop_on_failure: bool = False,
+    **kwargs,
+) -> tuple[SegmentResult, ...]:
+    """:func:`execute_segment` on every consecutive pair of ``states``."""
+    out = []
+    for a, b in itertools.pairwise(states):
+        seg = execute_segment(executor, robot, a, b, bodies, **kwargs)
+        out.append(seg)
+        if stop_on_failure and not seg.success:
+            break
+    return tuple(out)
+
+
+__all__ = ["SegmentResult", "execute_segment", "execute_states"]
