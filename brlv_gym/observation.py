@@ -150,28 +150,59 @@ class ObservationEncoder:
     # -- the observation --------------------------------------------------------------------
     def encode(self, session: PlannerSession) -> dict[str, np.ndarray]:
         """The observation of ``session`` now (float32, finite, clipped into :attr:`space`)."""
-        state = session.current
-        decision = session.decision
+        return self.encode_parts(
+            state=session.current,
+            decision=session.decision,
+            com0=session.com0,
+            target_direction=session.target_direction,
+            goal_height=session.goal_height(),
+            max_candidates=session.config.max_candidates,
+            max_backtracks=session.config.max_backtracks,
+            backtracks=session.backtracks,
+        )
+
+    def encode_parts(
+        self,
+        *,
+        state,
+        decision: Decision | None,
+        com0,
+        target_direction,
+        goal_height: float | None,
+        max_candidates: int,
+        max_backtracks: int,
+        backtracks: int,
+    ) -> dict[str, np.ndarray]:
+        """The observation from its parts (e.g. inside a :class:`ContactSelector`).
+
+        Args:
+            state: the last committed state (``None``: no state yet).
+            decision: the pending decision (``None``: the episode is over).
+            com0: the start state's CoM [m], world (``None``: no state yet).
+            target_direction: unit direction of the climb, world.
+            goal_height: goal displacement along it [m] (``None``: the goal has no height).
+            max_candidates, max_backtracks: the sequencer's budgets.
+            backtracks: backtracks performed so far.
+        """
         limb = np.zeros(len(LIMBS))
         if decision is not None:
             limb[LIMBS.index(decision.limb)] = 1.0
         com = np.zeros(3)
-        d = session.target_direction
+        d = np.asarray(target_direction, float)
         goal = np.zeros(5)
         goal[:3] = d
-        h = session.goal_height()
-        if state is not None and session.com0 is not None:
-            com = np.asarray(state.com) - session.com0
+        h = goal_height
+        if state is not None and com0 is not None:
+            com = np.asarray(state.com) - np.asarray(com0)
             if h is not None:
                 goal[3] = max(float(h) - float(d @ com), 0.0)
         goal[4] = 1.0 if h is not None else 0.0
-        cfg = session.config
         search = np.zeros(4)
         if decision is not None:
-            search[0] = decision.attempts_left / cfg.max_candidates
+            search[0] = decision.attempts_left / max(max_candidates, 1)
             search[1] = float(decision.reopened)
             search[2] = min(len(decision.alternatives) / self.k, 1.0)
-        search[3] = min(session.backtracks / max(cfg.max_backtracks, 1), 1.0)
+        search[3] = min(backtracks / max(max_backtracks, 1), 1.0)
         raw = {
             "limb": limb,
             "contacts": self._contacts(state),

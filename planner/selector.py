@@ -77,6 +77,8 @@ class SelectionContext:
         excluded: candidate names not to return (already tried at this transition).
         transition: index of the transition being planned (0-based).
         scene_name: name of the scene (for policies that condition on it).
+        session: the :class:`planner.sequencer.PlannerSession` asking (its committed state,
+            start CoM, budgets and statistics), ``None`` outside a session. Read-only use.
     """
 
     robot: Robot
@@ -85,6 +87,7 @@ class SelectionContext:
     excluded: frozenset[str] = frozenset()
     transition: int = 0
     scene_name: str = ""
+    session: object | None = field(default=None, repr=False, compare=False)
 
 
 @dataclass(frozen=True)

@@ -241,6 +241,7 @@ class _Sequencer:
         self.last_failure: RobotState | None = None
         self.last_reason = ""
         self.deepest: list[_Frame] = []
+        self.session = None  # the PlannerSession driving this search (selection context)
 
     # -- budgets ---------------------------------------------------------------------------
     def elapsed(self) -> float:
@@ -434,6 +435,7 @@ class _Sequencer:
             excluded=frozenset(excluded),
             transition=transition,
             scene_name=self.scene.name,
+            session=self.session,
         )
         return list(self.selector.rank(state, limb, self.scene.candidates_for(limb), ctx))
 
@@ -544,6 +546,7 @@ class PlannerSession:
         self.selector = selector or default_selector(scene, self.config)
         self.scene, self.robot = scene, robot
         self._seq = _Sequencer(scene, robot, self.selector, self.config)
+        self._seq.session = self
         self._frames: list[_Frame] = []
         self._pending: _Frame | None = None
         self._initial: RobotState | None = None
