@@ -4,9 +4,9 @@ Runs episodes of ``--env-id`` (default ``brlv_gym/RockWall-v0``, ``execute="none
 uniformly random valid actions on one core and prints: steps, steps/s (median over
 episodes and overall), reset cost, and the time split of the steps measured with
 ``cProfile`` in the same run (IK: :func:`planner.ik.solve_ik`; QP:
-:func:`planner.statics.optimize_brlv` (build, solve, check); selector: ``GreedySelector.rank``; observation
-encoding: ``ObservationEncoder.encode``; the rest: Algorithm 1's own bookkeeping, the
-collision model, Python). The issue's goal is >= 20 steps/s.
+:func:`planner.statics.optimize_brlv`, i.e. build, solve, check; selector:
+``GreedySelector.rank``; observation encoding: ``ObservationEncoder.encode``; the rest:
+Algorithm 1's own bookkeeping, the collision model, Python). The issue's goal is >= 20 steps/s.
 
 Run: ``.venv/bin/python bench/bench_env.py [--episodes 6] [--env-id ID]
 [--env-kwargs '{"torque_scale": 1.0}']``.

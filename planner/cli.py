@@ -19,10 +19,10 @@ import numpy as np
 import pinocchio as pin
 
 from planner.contact import F_CST_SCALINGS, ContactState, contact_from_candidate
-from planner.exceptions import PlannerError
+from planner.exceptions import InvalidInput, PlannerError
 from planner.ik import solve_ik
 from planner.optimizer import OptimizerConfig, OptimizerResult, optimize_robot_state
-from planner.plan_io import Plan, save_plan
+from planner.plan_io import Plan, atomic_write_text, save_plan
 from planner.robot import available_robots, load_robot
 
 
@@ -241,8 +241,12 @@ def plan_main(argv=None) -> int:
 
     Plans a scene with Talos (or G1) and writes into ``--out``: ``plan.json`` (brlv-plan/1;
     the deepest partial plan when the goal is not reached), ``brlv_per_limb.png`` (Fig. 6) and
-    ``key_poses.png`` (Fig. 7, every state rendered); prints a summary table. Exit status 0
-    when the goal was reached, 1 when not (the partial plan is still written), 2 on bad input.
+    ``key_poses.png`` (Fig. 7, every state rendered); prints a summary table. With
+    ``--execute`` the (partial) plan is then connected, timed and executed in PyBullet
+    (:mod:`planner.playback`, each segment from its planned start) and ``execution.gif``,
+    ``execution.json`` and ``execution.png`` (planned vs. measured loads) are written. Exit
+    status 0 when the goal was reached (and, with ``--execute``, every segment executed), 1
+    when not (the partial plan is still written), 2 on bad input.
     """
     from rich.console import Console
     from rich.table import Table
@@ -264,10 +268,20 @@ def plan_main(argv=None) -> int:
     ap.add_argument("--max-backtracks", type=int, default=50)
     ap.add_argument("--out", type=Path, default=Path("out/plan"))
     ap.add_argument("--no-pictures", action="store_true", help="skip the PyBullet renders")
+    ap.add_argument(
+        "--scene-param",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="scene generator parameter (repeatable), e.g. base_distance=0.15",
+    )
+    ap.add_argument("--execute", action="store_true", help="execute the plan in PyBullet")
     args = ap.parse_args(argv)
     console = Console(width=110)
     try:
-        params = {"seed": args.seed} if args.seed is not None else {}
+        params = _scene_params(args.scene_param)
+        if args.seed is not None:
+            params["seed"] = args.seed
         scene = make_scene(args.scene, **params)
         ts = args.torque_scale if args.torque_scale is not None else scene.planner["torque_scale"]
         robot = load_robot(args.robot, torque_scale=ts)
@@ -326,7 +340,65 @@ def plan_main(argv=None) -> int:
             f"wrote {args.out}/ ({'plan' if result.success else 'partial plan'}, "
             f"{len(out_plan.states)} states)"
         )
-    return 0 if result.success else 1
+    executed = True
+    if args.execute and out_plan is not None and len(out_plan.states) > 1:
+        executed = _execute_plan(console, robot, scene, out_plan, args.out)
+    return 0 if result.success and executed else 1
+
+
+def _scene_params(items: list[str]) -> dict:
+    """``KEY=VALUE`` strings as generator keywords (values parsed as YAML scalars)."""
+    import yaml
+
+    out = {}
+    for item in items:
+        key, sep, value = item.partition("=")
+        if not sep or not key.strip():
+            raise InvalidInput("--scene-param", item, "must be KEY=VALUE")
+        out[key.strip()] = yaml.safe_load(value)
+    return out
+
+
+def _execute_plan(console, robot, scene, plan_, out: Path) -> bool:
+    """Execute ``plan_`` in PyBullet; writes the GIF, JSON report and plot; all succeeded?"""
+    from rich.table import Table
+
+    from planner.executor import Executor, ExecutorConfig, write_gif
+    from planner.playback import execute_states
+    from planner.pybullet_world import Camera
+    from planner.report import plot_execution
+
+    c = np.mean([s.com for s in plan_.states], axis=0)
+    cam = Camera(target=(c[0], c[1], c[2] - 0.15), distance=2.8, yaw=-30, pitch=-10)
+    cfg = ExecutorConfig(frame_every=100, frame_size=(320, 240), camera=cam)
+    with console.status("executing in PyBullet..."), Executor(robot, scene.bodies, cfg) as ex:
+        segs = execute_states(ex, robot, plan_.states, scene.bodies)
+    table = Table(title="execution in PyBullet (each segment from its planned start)")
+    for col in ("segment", "limb", "window (s)", "executed (s)", "result", "max slip (mm)"):
+        table.add_column(col)
+    frames = []
+    for k, seg in enumerate(segs):
+        rep = seg.report
+        slip = max(rep.max_slip.values(), default=0.0) if rep else float("nan")
+        window = f"[{seg.window[0]:.2f}, {seg.window[1]:.2f}]" if seg.window else "none"
+        table.add_row(
+            f"{k}: {seg.start_phase}->{seg.end_phase}",
+            str(seg.limb or "-"),
+            window,
+            f"{seg.duration:.2f}",
+            "ok" if seg.success else seg.reason,
+            f"{slip * 1e3:.1f}",
+        )
+        if rep is not None:
+            frames += list(rep.frames)
+    console.print(table)
+    if frames:
+        write_gif(frames, out / "execution.gif", fps=10)
+    atomic_write_text(out / "execution.json", json.dumps([s.to_dict() for s in segs]))
+    plot_execution(robot, segs, out / "execution.png")
+    ok = all(s.success for s in segs)
+    print(f"executed {sum(s.success for s in segs)}/{len(segs)} segments; wrote {out}/execution.*")
+    return ok
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -156,12 +156,12 @@ def _finite_json(obj: Any, where: str = "plan") -> None:
             _finite_json(v, f"{where}[{i}]")
 
 
-def save_plan(plan: Plan, path: str | os.PathLike) -> Path:
-    """Write ``plan`` to ``path`` atomically as JSON; returns the path."""
+def atomic_write_text(path: str | os.PathLike, text: str) -> Path:
+    """Write ``text`` to ``path`` atomically (temporary file in the same folder + rename).
+
+    A crash or a kill leaves either the old file or the new one, never a truncated file.
+    """
     path = Path(path)
-    data = plan_to_dict(plan)
-    _finite_json(data)
-    text = json.dumps(data, indent=1)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
     try:
@@ -177,6 +177,13 @@ def save_plan(plan: Plan, path: str | os.PathLike) -> Path:
         Path(tmp).unlink(missing_ok=True)
         raise
     return path
+
+
+def save_plan(plan: Plan, path: str | os.PathLike) -> Path:
+    """Write ``plan`` to ``path`` atomically as JSON; returns the path."""
+    data = plan_to_dict(plan)
+    _finite_json(data)
+    return atomic_write_text(path, json.dumps(data, indent=1))
 
 
 def _get(d: Any, key: str, where: str, path: str | None, kind=None):

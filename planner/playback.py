@@ -35,6 +35,7 @@ class SegmentResult:
         duration: duration executed [s].
         success: timed feasibly and executed without fall, lost grasp or excess slip.
         reason: what failed ("" on success).
+        planned_brlv: ``max |BRLV|`` of the start and end key poses [-].
         report: the executor's report (``None`` if the path could not be built).
     """
 
@@ -45,6 +46,7 @@ class SegmentResult:
     duration: float
     success: bool
     reason: str
+    planned_brlv: tuple[float, float] = (0.0, 0.0)
     report: ExecutionReport | None = field(default=None, repr=False)
 
     def to_dict(self) -> dict:
@@ -56,6 +58,7 @@ class SegmentResult:
             "duration": self.duration,
             "success": self.success,
             "reason": self.reason,
+            "planned_brlv": list(self.planned_brlv),
             "execution": self.report.to_dict(series=False) if self.report else None,
         }
 
@@ -71,17 +74,21 @@ def execute_segment(
     dt: float = 0.01,
 ) -> SegmentResult:
     """Connect, time and execute the motion from key pose ``a`` to ``b`` (module docstring)."""
+    planned = (float(a.brlv_max), float(b.brlv_max))
     try:
         path = connect(robot, a, b, bodies)
     except PlannerError as e:
-        return SegmentResult(a.phase, b.phase, b.target_limb, None, 0.0, False, f"connect: {e}")
+        msg = f"connect: {e}"
+        return SegmentResult(a.phase, b.phase, b.target_limb, None, 0.0, False, msg, planned)
     timing = timing_window(robot, path)
     window = (float(timing.t_min), float(timing.t_max)) if timing.feasible else None
     duration = 0.5 * (window[0] + window[1]) if window else float(fallback_duration)
     report = executor.execute(time_trajectory(robot, path, duration, dt=dt))
     ok = window is not None and report.success
     reason = "" if ok else ("no feasible duration" if window is None else report.reason)
-    return SegmentResult(a.phase, b.phase, b.target_limb, window, duration, ok, reason, report)
+    return SegmentResult(
+        a.phase, b.phase, b.target_limb, window, duration, ok, reason, planned, report
+    )
 
 
 def execute_states(

@@ -74,3 +74,45 @@ def plot_plan_brlv(plan, path: str | Path) -> Path:
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
+
+
+def plot_execution(robot, segments, path: str | Path) -> Path:
+    """Planned vs. measured loads of an executed plan (``planner.playback`` segments).
+
+    Top: the measured ``max |BRLV|`` in PyBullet over the executed time (segments end to end,
+    each starting from its planned first key pose) with the planned key poses' ``max |BRLV|``
+    at the segment ends (markers). Bottom: the measured ``max_j |tau_j| / tau_inst,j`` per
+    sample (``tau_inst`` = tau_max / 0.7, the executor's motor limit).
+    Segments that could not be built are skipped.
+    """
+    path = Path(path)
+    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(10, 5.5), sharex=True, constrained_layout=True)
+    from planner.connector import instantaneous_robot
+
+    tau_inst = np.asarray(instantaneous_robot(robot).tau_max)
+    t0 = 0.0
+    for k, seg in enumerate(segments):
+        rep = seg.report
+        if rep is None:
+            continue
+        moving = rep.times >= 0
+        t = t0 + rep.times[moving]
+        color = "tab:green" if seg.success else "tab:red"
+        ax1.plot(t, rep.brlv_max[moving], color=color, lw=1)
+        ax1.plot([t0, t0 + seg.duration], seg.planned_brlv, "ko", ms=4)
+        if rep.tau.size:
+            ratio = np.max(np.abs(rep.tau[moving]) / tau_inst, axis=1)
+            ax2.plot(t, ratio, color=color, lw=1)
+        ax1.axvline(t0, color="0.8", lw=0.6)
+        ax1.text(t0, 1.02, f"{k}", fontsize=6, transform=ax1.get_xaxis_transform())
+        t0 += seg.duration
+    ax1.axhline(1.0, color="k", lw=0.8, ls=":")
+    ax1.set_ylabel("max |BRLV| [-]")
+    ax1.set_title("measured in PyBullet (lines; red: segment failed) vs. planned key poses (dots)")
+    ax2.axhline(1.0, color="k", lw=0.8, ls=":")
+    ax2.set_ylabel("max |tau_j| / tau_inst,j [-]")
+    ax2.set_xlabel("executed time [s]")
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
