@@ -260,3 +260,27 @@ def test_unknown_robot_lists_the_valid_ones():
 
 def test_package_registers_on_import():
     assert set(ENV_IDS) <= set(gym.registry) and brlv_gym.__version__
+
+
+def test_pybullet_execution_of_each_committed_transition():
+    """execute="pybullet": a committed transition's 3 segments run in PyBullet; a failed
+    execution terminates the episode with the fall cost, a successful one does not."""
+    env = ClimbEnv(**LADDER, execute="pybullet")
+    env.reset(seed=0)
+    for _ in range(20):
+        _, _, term, trunc, info = env.step(_first_valid(env))
+        if info["reached"] or term or trunc:
+            break
+    assert info["reached"], info["reason"]
+    segs = env.execution
+    assert 1 <= len(segs) <= 3 and all(s.limb == "right_hand" for s in segs)
+    assert info["executed"] == all(s.success for s in segs)
+    if info["executed"]:
+        assert len(segs) == 3 and not term and info["reward_terminal"] == 0.0
+        for s in segs:  # what "success" means, checked on the measurements themselves
+            assert max(s.report.max_slip.values()) < 0.02 and not s.report.fall
+    else:
+        assert term and info["reward_terminal"] == env.weights["fall"]
+        assert env.action_masks().any()
+        _, r, term2, _, info2 = env.step(0)  # stepping on after the end changes nothing
+        assert term2 and r == 0.0 and info2["transitions"] == info["transitions"]
