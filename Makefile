@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-dev
 
-.PHONY: setup demo test lint format bench bench-all scene-pictures clean
+.PHONY: setup demo test test-slow lint format bench bench-all scene-pictures clean
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -21,6 +21,10 @@ demo: $(STAMP)
 ## the test suite
 test: $(STAMP)
 	$(BIN)/pytest -q
+
+## the long fuzz run of the env (1,000 random actions per id; ~15 min)
+test-slow: $(STAMP)
+	BRLV_FUZZ_STEPS=1000 $(BIN)/pytest -q tests/test_env.py -k random_actions
 
 lint: $(STAMP)
 	$(BIN)/ruff check .
