@@ -1,0 +1,125 @@
+"""evaluate.py on 3 walls: a CSV row per episode and selector; a killed run resumes cleanly."""
+
+from __future__ import annotations
+
+import csv
+import json
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from agents.envs import make_env
+from agents.policy_io import save_policy
+
+ROOT = Path(__file__).resolve().parents[1]
+TINY_ENV = {
+    "torque_scale": 1.0,
+    "scene_params": {"n_rocks": 40},
+    "sequencer": {
+        "max_backtracks": 3,
+        "max_states": 30,
+        "ik_max_iterations": 10,
+        "optimizer": {"max_iterations": 3, "ik_max_iterations": 20},
+    },
+}
+SELECTORS = ("greedy", "random", "learned-replace", "learned-seed")
+SEEDS = (10000, 10001, 10002)
+
+
+@pytest.fixture(scope="module")
+def policy(tmp_path_factory):
+    """An untrained MaskablePPO policy saved with the env it belongs to."""
+    from sb3_contrib import MaskablePPO
+
+    env = make_env("brlv_gym/RockWall-v0", TINY_ENV)
+    model = MaskablePPO("MultiInputPolicy", env, n_steps=16, batch_size=16, seed=0)
+    meta = {"env_id": "brlv_gym/RockWall-v0", "env_kwargs": TINY_ENV}
+    path = save_policy(model, tmp_path_factory.mktemp("pol") / "p", meta)
+    env.close()
+    return path
+
+
+def _cmd(policy, out, *extra):
+    return [
+        sys.executable,
+        str(ROOT / "evaluate.py"),
+        "--policy",
+        str(policy),
+        "--walls",
+        str(len(SEEDS)),
+        "--first-seed",
+        str(SEEDS[0]),
+        "--out",
+        str(out),
+        *extra,
+    ]
+
+
+def _rows(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def test_evaluate_killed_run_resumes_without_duplicates(policy, tmp_path):
+    """Kill a run after two episodes; --resume keeps them and completes every pair once."""
+    out = tmp_path / "ev"
+    proc = subprocess.Popen(
+        _cmd(policy, out, "--no-plots"), stdout=subprocess.PIPE, stderr=subprocess.STDOUT
+    )
+    t0 = time.time()
+    try:
+        while time.time() - t0 < 180:
+            if (out / "episodes.csv").is_file() and len(_rows(out / "episodes.csv")) >= 2:
+                break
+            if proc.poll() is not None:
+                break
+            time.sleep(0.2)
+    finally:
+        proc.send_signal(signal.SIGKILL)
+        proc.wait()
+    kept = _rows(out / "episodes.csv")
+    assert 2 <= len(kept) < len(SEEDS) * len(SELECTORS)
+
+    res = subprocess.run(
+        _cmd(policy, out, "--resume", "--workers", "2"),
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert res.returncode == 0, res.stdout + res.stderr
+    assert f"({len(kept)} kept)" in res.stdout
+    rows = _rows(out / "episodes.csv")
+    pairs = [(r["selector"], int(r["seed"])) for r in rows]
+    assert len(pairs) == len(set(pairs)) == len(SEEDS) * len(SELECTORS)
+    assert set(pairs) == {(s, k) for s in SELECTORS for k in SEEDS}
+    for r in rows:
+        assert r["env_id"] == "brlv_gym/RockWall-v0" and "brlv_gym 0.1" in r["env_version"]
+        assert r["success"] in ("0", "1") and float(r["plan_time_s"]) > 0
+        assert int(r["optimizer_calls"]) >= 1 and float(r["brlv_peak"]) > 0
+    for kept_row in kept:  # finished rows are kept as they were
+        assert kept_row in rows
+    data = json.loads((out / "results.json").read_text())
+    assert set(data["summary"]) == set(SELECTORS)
+    assert all(s["episodes"] == len(SEEDS) for s in data["summary"].values())
+    assert data["settings"]["env_kwargs"] == TINY_ENV  # taken from the policy's metadata
+    assert (out / "selectors.png").stat().st_size > 0 and (out / "brlv.png").stat().st_size > 0
+    assert "learned-seed" in res.stdout and "success" in res.stdout  # the table
+
+
+def test_evaluate_refuses_to_resume_with_other_settings(policy, tmp_path):
+    """A resumed run must use the settings its rows were measured with."""
+    out = tmp_path / "ev"
+    out.mkdir()
+    settings = {"env_id": "brlv_gym/RockWall-v0", "env_kwargs": {"torque_scale": 0.4}}
+    (out / "results.json").write_text(json.dumps({"settings": settings}))
+    res = subprocess.run(
+        _cmd(policy, out, "--resume", "--selectors", "greedy"),
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert res.returncode == 2 and "other settings" in res.stderr
