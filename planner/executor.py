@@ -2,18 +2,45 @@
 
 The robot and scene are a :class:`~planner.pybullet_world.PyBulletWorld` (own ``p.DIRECT``
 client, URDF inertias), stepped at ``timestep`` (1 kHz) with gravity. Control is torque-based
-and torque-limited:
+and torque-limited; like the paper's executor it controls the joint angles and, through the
+feet, the contact forces:
 
-    tau = clip(tau_ff(t) + Kp (q_ref - q) + Kd (dq_ref - dq), -tau_inst, tau_inst)
+    tau = clip(tau_ff(t) + B dq_ref + Kp (q_ref - q) + Kd (dq_ref - dq) + H(t) f,
+               -tau_inst, tau_inst)
 
 with ``tau_inst = tau_max / 0.7`` the instantaneous limit of the connector's timing model
 (:func:`planner.connector.instantaneous_robot`; the planner's ``tau_max`` is the sustainable
 one), ``tau_ff`` the trajectory's inverse-dynamics torques (the dynamic wrench QP), the default
 velocity motors disabled (``VELOCITY_CONTROL`` with zero force) and the torques applied with
-``TORQUE_CONTROL`` (``forces=`` given explicitly). The gains of joint ``j`` are those of a
-critically damped second-order system of natural frequency ``omega`` on the joint's diagonal
-inertia ``M_jj(q_0)`` (Pinocchio CRBA): ``Kp = M_jj omega^2``, ``Kd = 2 M_jj omega``; so light
-wrist and finger joints get small gains (stable at 1 kHz) and heavy hips large ones.
+``TORQUE_CONTROL`` (``forces=`` given explicitly).
+
+* ``B dq_ref``: the URDF's viscous joint damping ``B`` (``<dynamics damping>``, Pinocchio's
+  ``model.damping``; Talos: 0.5-1 N m s/rad), which PyBullet simulates and the connector's
+  inverse dynamics leaves out. On a wrist (``M_jj`` ~0.006 kg m^2, ``Kp`` ~2.5 N m/rad) it
+  is a disturbance of 1-2 N m at the swing's joint rates: without it the swing hand lags its
+  path by up to 0.1 rad per wrist joint.
+* Joint PD: the gains of joint ``j`` are those of a critically damped second-order system of
+  natural frequency ``omega`` on the joint's diagonal inertia ``M_jj(q_0)`` (Pinocchio CRBA):
+  ``Kp = M_jj omega^2``, ``Kd = 2 M_jj omega``; so light wrist and finger joints get small
+  gains (stable at 1 kHz) and heavy hips large ones.
+* Balance, ``H(t) f``: ``M_jj`` of an ankle is the foot's own inertia (Talos: 0.01-0.03
+  kg m^2, ``Kp`` 4-11 N m/rad), while the whole robot tips about the ankles with a gravity
+  stiffness ``m g h`` ~780 N m/rad: on its feet alone the robot is an inverted pendulum that
+  the joint PD does not stabilise (measured: base tilt growing with an e-folding time of
+  0.3 s, ``sqrt(h / g)``; 55 mm foot slip and a fall in the step ladder's first two
+  segments). Stiffer ankles do not fix it: gains from the inertia above the ankle
+  (~70 kg m^2) act on the foot's own inertia whenever an edge of the sole lifts, and the
+  feet chatter. The executor therefore controls the CoM through the contact forces: the
+  force the ground must add at the CoM,
+  ``f = m (omega_b^2 (c_ref - c) + 2 omega_b (dc_ref - dc))`` (``c``, ``dc`` measured:
+  Pinocchio on the simulated state; ``omega_b`` = ``balance_omega``), is split over the
+  foot contacts in proportion to their planned normal forces; a foot's share is the wrench
+  ``dF = s [f; (c - p) x f]`` at its contact point ``p`` (world axes), which the leg's joints
+  produce as ``-J_a^T dF`` (``J_a``: the contact Jacobian's actuated columns), i.e.
+  ``H(t) = -sum_feet s J_a^T [I; [c - p]x]`` at the planned configuration. The CoM, which
+  only external forces accelerate, is fed back rather than the base pose: damping the base's
+  angular velocity through one leg while the hands held the upper body chattered at 500 Hz
+  (the pelvis's own small inertia) and made a foot slip 5 cm in 0.25 s.
 
 Contacts:
 
@@ -24,7 +51,13 @@ Contacts:
   ``F_max = M+ F_cst + F0`` (its TFM limits); collisions between the hand's links and the
   grasped body are disabled (the fingers close around the rail). A grasp whose contact frame
   drifts more than ``grasp_slip`` from its planned position is lost: the constraint is removed.
-  A swing hand is attached when it is within ``grasp_slip`` of its target at the end.
+  A swing hand closes on its target once its contact frame is within ``grasp_approach`` of it
+  (the connector's approach point lies 5 cm off the surface and its landing segment is not
+  collision-checked; the planned fingers pass into the tread they grasp): from then on its
+  distal links do not collide with the target body. It is attached when it is within
+  ``grasp_slip`` of its target at the end of the motion; otherwise the grasp is not made and
+  the run fails (as a swing foot more than ``slip_limit`` from its target does). Collision
+  filters are reset at every :meth:`Executor.execute`.
 
 Measurements, at every ``record_every`` steps: applied joint torques [N m]; contact wrenches
 in the planned contact frames [N, N m] (feet: sum of ``p.getContactPoints`` normal and lateral
@@ -75,6 +108,10 @@ class ExecutorConfig:
         camera: viewpoint of frames (``None``: the world's default view at the start).
         grasp: ``"point"`` (``JOINT_POINT2POINT``: the hand holds forces only) or ``"fixed"``
             (``JOINT_FIXED``: forces and moments).
+        grasp_approach: distance [m] of a swing hand from its target below which it closes on
+            it (no collisions of its distal links with the target body).
+        balance_omega: natural frequency [rad/s] of the CoM impedance realised by the feet
+            (module docstring); 0 turns it off.
     """
 
     timestep: float = 1e-3
@@ -90,6 +127,8 @@ class ExecutorConfig:
     frame_size: tuple[int, int] = (320, 240)
     camera: Camera | None = None
     grasp: str = "fixed"
+    grasp_approach: float = 0.08
+    balance_omega: float = 10.0
 
 
 @dataclass(frozen=True)
@@ -97,11 +136,15 @@ class ExecutionReport:
     """Outcome of :func:`execute`.
 
     Attributes:
-        success: no fall, no lost grasp, every contact's slip below ``slip_limit``.
+        success: no fall, no lost grasp, every contact's slip below ``slip_limit``, and the
+            swing limb at its target at the end of the motion (a hand within ``grasp_slip``,
+            where it grasps; a foot within ``slip_limit``).
         reason: what happened.
         fall: the base fell (height drop or tilt beyond the thresholds).
         lost_grasp: limbs whose grasp was lost.
         max_slip: largest slip [m] per contact limb (planned contacts only).
+        landing_error: distance [m] of the swing limb's contact frame from its target at the
+            end of the motion (``nan`` without a swing limb or after a fall).
         peak_tau_ratio: ``max |tau_applied| / tau_inst`` over time and joints [-].
         saturation: fraction of recorded samples with some joint at its torque limit [-].
         peak_brlv: largest measured ``max |BRLV|`` [-].
@@ -123,6 +166,7 @@ class ExecutionReport:
     fall: bool
     lost_grasp: tuple[str, ...]
     max_slip: dict
+    landing_error: float
     peak_tau_ratio: float
     saturation: float
     peak_brlv: float
@@ -151,6 +195,7 @@ class ExecutionReport:
             "fall": self.fall,
             "lost_grasp": list(self.lost_grasp),
             "max_slip": {k: float(v) for k, v in self.max_slip.items()},
+            "landing_error": None if np.isnan(self.landing_error) else self.landing_error,
             "peak_tau_ratio": self.peak_tau_ratio,
             "saturation": self.saturation,
             "peak_brlv": self.peak_brlv,
@@ -171,6 +216,44 @@ class ExecutionReport:
             f"max slip={slip * 1e3:.1f} mm, peak |tau|/tau_max={self.peak_tau_ratio:.2f}, "
             f"saturation={self.saturation:.2f}, RTF={self.real_time_factor:.2f})"
         )
+
+
+class _ComBalance:
+    """CoM impedance through the feet (module docstring): ``tau = H_i f``, ``f`` at the CoM."""
+
+    def __init__(self, robot: Robot, traj: Trajectory, omega: float):
+        m = robot.model
+        self.model, self.data = m, m.createData()
+        self.mass, self.omega = robot.mass, omega
+        feet = [k for k, ct in enumerate(traj.contacts) if robot.limb(ct.limb).kind == "foot"]
+        n = len(traj.times)
+        self.H = np.zeros((n, m.nv - 6, 3))
+        self.com = np.zeros((n, 3))
+        self.vcom = np.zeros((n, 3))
+        fz = np.clip(np.nan_to_num(np.asarray(traj.wrenches)[:, feet, 2]), 0.0, None)
+        data = self.data
+        for i in range(n):
+            q, v = np.asarray(traj.q[i]), np.asarray(traj.dq[i])
+            self.com[i] = pin.centerOfMass(m, data, q, v)
+            self.vcom[i] = data.vcom[0]
+            total = fz[i].sum() if feet else 0.0
+            if total <= 0:
+                continue
+            pin.computeJointJacobians(m, data, q)
+            pin.updateFramePlacements(m, data)
+            for k, fk in zip(feet, fz[i], strict=True):
+                fid = robot.limb(traj.contacts[k].limb).frame_id
+                J = pin.getFrameJacobian(m, data, fid, pin.LOCAL_WORLD_ALIGNED)
+                # ground wrench at the contact point [N, N m], world axes, of a force f at the CoM
+                A = np.vstack([np.eye(3), pin.skew(self.com[i] - data.oMf[fid].translation)])
+                self.H[i] -= (fk / total) * J[:, 6:].T @ A
+
+    def torques(self, q: np.ndarray, v: np.ndarray, i: int) -> np.ndarray:
+        """Joint torques [N m] (nu,) pulling the CoM of state ``q``, ``v`` to sample ``i``'s."""
+        c = pin.centerOfMass(self.model, self.data, q, v)
+        w = self.omega
+        f = self.mass * (w**2 * (self.com[i] - c) + 2.0 * w * (self.vcom[i] - self.data.vcom[0]))
+        return self.H[i] @ f
 
 
 def _quat_angle(R_a: np.ndarray, R_b: np.ndarray) -> float:
@@ -195,6 +278,7 @@ class Executor:
         self._joints = list(self.world.joint_indices)
         self._qidx = np.array(self.world.q_indices)
         self._constraints: dict[str, int] = {}
+        self._filtered: set[tuple[int, int]] = set()  # (robot link, body) pairs not colliding
         self.grasp_joint = p.JOINT_FIXED if self.config.grasp == "fixed" else p.JOINT_POINT2POINT
         c = self.client
         p.setJointMotorControlArray(
@@ -235,8 +319,9 @@ class Executor:
         M = pin.SE3(R, pos) * lb.link_placement
         return M.translation.copy(), M.rotation.copy()
 
-    def _state(self) -> tuple[np.ndarray, np.ndarray]:
-        """Pinocchio ``q`` (nq,) and ``v`` (nv,) of the simulated robot (joints only for v)."""
+    def _state(self, velocity: bool = False) -> tuple[np.ndarray, np.ndarray]:
+        """Pinocchio ``q`` (nq,) of the simulated robot, and its joint rates (nu,) or, with
+        ``velocity``, its Pinocchio velocity (nv,: base twist in the base's LOCAL frame)."""
         c = self.client
         js = p.getJointStates(self.rid, self._joints, physicsClientId=c)
         pos, R = self.world.link_pose(self.world.link_names[0])
@@ -245,7 +330,12 @@ class Executor:
         q[3:7] = pin.Quaternion(R).coeffs()
         q[self._qidx] = [s[0] for s in js]
         dq = np.array([s[1] for s in js])
-        return q, dq
+        if not velocity:
+            return q, dq
+        v_com, w = (np.asarray(x) for x in p.getBaseVelocity(self.rid, physicsClientId=c))
+        com, _ = p.getBasePositionAndOrientation(self.rid, physicsClientId=c)
+        v_origin = v_com + np.cross(w, pos - np.asarray(com))
+        return q, np.concatenate([R.T @ v_origin, R.T @ w, dq])
 
     def _attach(self, contact: ContactState) -> None:
         c = self.client
@@ -264,15 +354,26 @@ class Executor:
         )  # fmt: skip
         f_max = contact.limits.f_max()
         p.changeConstraint(cid, maxForce=float(np.max(f_max[:3])), physicsClientId=c)
-        # the fingers close around the grasped body: no collisions between them
-        dists = [float(b.signed_distance(contact.position[None])[0][0]) for b in self.world.bodies]
-        grasped = int(np.argmin(dists)) if dists else None
-        if grasped is not None:
-            for li in self._limb_links(contact.limb):
-                p.setCollisionFilterPair(
-                    self.rid, self.world.body_ids[grasped], li, -1, 0, physicsClientId=c
-                )
+        self._ignore_grasped(contact)
         self._constraints[contact.limb] = cid
+
+    def _ignore_grasped(self, contact: ContactState) -> None:
+        """No collisions between the hand's distal links and the body it grasps (the fingers
+        close around it; the planner ignores the same pairs near a contact point)."""
+        c = self.client
+        dists = [float(b.signed_distance(contact.position[None])[0][0]) for b in self.world.bodies]
+        if not dists:
+            return
+        body = self.world.body_ids[int(np.argmin(dists))]
+        for li in self._limb_links(contact.limb):
+            if (li, body) not in self._filtered:
+                p.setCollisionFilterPair(self.rid, body, li, -1, 0, physicsClientId=c)
+                self._filtered.add((li, body))
+
+    def _restore_collisions(self) -> None:
+        for li, body in self._filtered:
+            p.setCollisionFilterPair(self.rid, body, li, -1, 1, physicsClientId=self.client)
+        self._filtered.clear()
 
     def _detach(self, limb: str) -> None:
         cid = self._constraints.pop(limb, None)
@@ -340,6 +441,7 @@ class Executor:
         t_wall = time.perf_counter()
         for limb in list(self._constraints):
             self._detach(limb)
+        self._restore_collisions()
         self.world.set_configuration(traj.q[0])
         contacts = list(traj.contacts)
         for ct in contacts:
@@ -354,7 +456,10 @@ class Executor:
         kp = inertia * cfg.omega**2
         kd = 2.0 * inertia * cfg.omega
         tau_max = instantaneous_robot(robot).tau_max  # the motors: tau_max / 0.7 (connector)
+        balance = _ComBalance(robot, traj, cfg.balance_omega) if cfg.balance_omega > 0 else None
         tau_ff = np.nan_to_num(traj.tau) if cfg.feedforward else np.zeros_like(traj.tau)
+        if cfg.feedforward:  # the URDF's viscous joint damping, which PyBullet simulates
+            tau_ff = tau_ff + robot.model.damping[6:] * np.asarray(traj.dq[:, 6:])
         dt = cfg.timestep
         n_settle = round(cfg.settle / dt)
         n_motion = round(traj.duration / dt)
@@ -369,6 +474,8 @@ class Executor:
         qa_ref_all = data_q[:, self._qidx]
         dqa_ref_all = traj.dq[:, 6:]
         landed = False
+        landing = np.nan  # swing limb's distance from its target at the end of the motion
+        closing = traj.swing_target is not None and robot.limb(traj.swing_limb).kind == "hand"
         for step in range(-n_settle, n_motion + n_after + 1):
             t = step * dt
             tc = min(max(t, 0.0), traj.duration)
@@ -380,26 +487,34 @@ class Executor:
             ff = (1 - a) * tau_ff[i0] + a * tau_ff[i0 + 1]
             q_base_ref = (1 - a) * data_q[i0, :3] + a * data_q[i0 + 1, :3]
             R_base_ref = pin.Quaternion(data_q[i0 if a < 0.5 else i0 + 1, 3:7]).matrix()
-            js = p.getJointStates(self.rid, self._joints, physicsClientId=c)
-            qa = np.array([s[0] for s in js])
-            dqa = np.array([s[1] for s in js])
-            tau = np.clip(ff + kp * (qa_ref - qa) + kd * (dqa_ref - dqa), -tau_max, tau_max)
+            if balance is None:
+                js = p.getJointStates(self.rid, self._joints, physicsClientId=c)
+                qa = np.array([s[0] for s in js])
+                dqa = np.array([s[1] for s in js])
+            else:
+                q, v = self._state(velocity=True)
+                qa, dqa = q[self._qidx], v[6:]
+            tau = ff + kp * (qa_ref - qa) + kd * (dqa_ref - dqa)
+            if balance is not None:
+                tau += balance.torques(q, v, i0 if a < 0.5 else i0 + 1)
+            tau = np.clip(tau, -tau_max, tau_max)
             p.setJointMotorControlArray(
                 self.rid, self._joints, p.TORQUE_CONTROL, forces=tau.tolist(), physicsClientId=c
             )
             p.stepSimulation(physicsClientId=c)
-            if (
-                not landed
-                and t >= traj.duration
-                and traj.swing_target is not None
-                and robot.limb(traj.swing_limb).kind == "hand"
-            ):
+            if not landed and step >= n_motion and traj.swing_target is not None:
                 pos, _ = self.contact_pose(traj.swing_limb)
-                if np.linalg.norm(pos - traj.swing_target.position) < cfg.grasp_slip:
+                landing = float(np.linalg.norm(pos - traj.swing_target.position))
+                if robot.limb(traj.swing_limb).kind == "hand" and landing < cfg.grasp_slip:
                     self._attach(traj.swing_target)
                 landed = True
             if step % cfg.record_every and step != n_motion + n_after:
                 continue
+            if closing:
+                hand, _ = self.contact_pose(traj.swing_limb)
+                if np.linalg.norm(hand - traj.swing_target.position) < cfg.grasp_approach:
+                    self._ignore_grasped(traj.swing_target)
+                    closing = False
             pos, R = self.world.link_pose(base_link)
             tilt = _quat_angle(R, R_base_ref)
             slip, wr = [], []
@@ -434,9 +549,17 @@ class Executor:
         ratio = np.abs(tau_arr) / tau_max
         max_slip = {lb: float(slip_arr[:, k].max()) for k, lb in enumerate(limbs)}
         slipped = [lb for lb, s in max_slip.items() if s > slip_limit]
-        success = not fall and not lost and not slipped
+        missed = None
+        if traj.swing_target is not None and not fall:
+            hand = robot.limb(traj.swing_limb).kind == "hand"
+            if not landing < (cfg.grasp_slip if hand else slip_limit):
+                missed = f"{'grasp not made' if hand else 'landing missed'}: {traj.swing_limb} "
+                missed += f"{landing * 1e3:.0f} mm from its target"
+        success = not fall and not lost and not slipped and missed is None
         if not reason:
-            if lost:
+            if missed:
+                reason = missed
+            elif lost:
                 reason = f"lost grasp: {', '.join(sorted(set(lost)))}"
             elif slipped:
                 reason = f"slip above {slip_limit * 1e3:.0f} mm: {', '.join(slipped)}"
@@ -459,6 +582,7 @@ class Executor:
             fall=fall,
             lost_grasp=tuple(sorted(set(lost))),
             max_slip=max_slip,
+            landing_error=landing,
             peak_tau_ratio=float(ratio.max()),
             saturation=float(np.mean(np.any(ratio >= 1.0 - 1e-9, axis=1))),
             peak_brlv=float(np.max(arrays[-1])),
