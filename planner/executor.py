@@ -322,20 +322,16 @@ class Executor:
     def _state(self, velocity: bool = False) -> tuple[np.ndarray, np.ndarray]:
         """Pinocchio ``q`` (nq,) of the simulated robot, and its joint rates (nu,) or, with
         ``velocity``, its Pinocchio velocity (nv,: base twist in the base's LOCAL frame)."""
-        c = self.client
-        js = p.getJointStates(self.rid, self._joints, physicsClientId=c)
-        pos, R = self.world.link_pose(self.world.link_names[0])
-        q = np.zeros(self.robot.model.nq)
+        js = p.getJointStates(self.rid, self._joints, physicsClientId=self.client)
+        pos, R, v, w = self.world.base_state()
+        q = np.empty(self.robot.model.nq)
         q[:3] = pos
         q[3:7] = pin.Quaternion(R).coeffs()
         q[self._qidx] = [s[0] for s in js]
         dq = np.array([s[1] for s in js])
         if not velocity:
             return q, dq
-        v_com, w = (np.asarray(x) for x in p.getBaseVelocity(self.rid, physicsClientId=c))
-        com, _ = p.getBasePositionAndOrientation(self.rid, physicsClientId=c)
-        v_origin = v_com + np.cross(w, pos - np.asarray(com))
-        return q, np.concatenate([R.T @ v_origin, R.T @ w, dq])
+        return q, np.concatenate([R.T @ v, R.T @ w, dq])
 
     def _attach(self, contact: ContactState) -> None:
         c = self.client
@@ -389,17 +385,21 @@ class Executor:
     def _foot_wrench(self, contact: ContactState) -> np.ndarray:
         """Wrench [N, N m] of the environment on the foot, in the planned contact frame."""
         links = set(self._limb_links(contact.limb))
-        f = np.zeros(3)
-        n = np.zeros(3)
-        for pt in p.getContactPoints(bodyA=self.rid, physicsClientId=self.client):
-            if pt[3] not in links:
-                continue
-            normal = np.array(pt[7])  # on B, pointing from B to A (onto the robot)
-            force = pt[9] * normal + pt[10] * np.array(pt[11]) + pt[12] * np.array(pt[13])
-            f += force
-            n += np.cross(np.array(pt[5]) - contact.position, force)
+        pts = [
+            pt
+            for pt in p.getContactPoints(bodyA=self.rid, physicsClientId=self.client)
+            if pt[3] in links
+        ]
+        if not pts:
+            return np.zeros(6)
+        # normal pt[7] on B, pointing from B to A (onto the robot); lateral forces pt[10], pt[12]
+        arr = np.array([(*pt[5], *pt[7], pt[9], *pt[11], pt[10], *pt[13], pt[12]) for pt in pts])
+        force = (
+            arr[:, 3:6] * arr[:, 6:7] + arr[:, 7:10] * arr[:, 10:11] + arr[:, 11:14] * arr[:, 14:]
+        )
+        moment = np.cross(arr[:, :3] - contact.position, force).sum(axis=0)
         R = contact.rotation
-        return np.concatenate([R.T @ f, R.T @ n])
+        return np.concatenate([R.T @ force.sum(axis=0), R.T @ moment])
 
     def _hand_wrench(self, contact: ContactState) -> np.ndarray:
         cid = self._constraints.get(contact.limb)

@@ -193,6 +193,11 @@ class PyBulletWorld:
         # root link frame -> inertial frame (PyBullet's base pose is the inertial frame)
         info = p.getDynamicsInfo(body, -1, physicsClientId=c)
         self._link_T_inertial = (tuple(info[3]), tuple(info[4]))
+        inertial_T_link = p.invertTransform(*self._link_T_inertial)
+        self._inertial_p_link = np.array(inertial_T_link[0])
+        self._inertial_R_link = np.array(p.getMatrixFromQuaternion(inertial_T_link[1])).reshape(
+            3, 3
+        )
         for i in range(-1, n):
             p.changeVisualShape(body, i, rgbaColor=ROBOT_RGBA, physicsClientId=c)
         return body
@@ -362,6 +367,27 @@ class PyBulletWorld:
             pos, orn = state[4], state[5]
         rot = np.array(p.getMatrixFromQuaternion(orn)).reshape(3, 3)
         return np.array(pos), rot
+
+    def base_state(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Pose and velocity of the root link frame (not PyBullet's inertial base frame).
+
+        Returns:
+            ``(position, rotation, linear velocity, angular velocity)``: origin [m], (3,);
+            rotation matrix link -> world, (3, 3); velocity of the origin [m/s], (3,); angular
+            velocity [rad/s], (3,); all in the world frame.
+        """
+        self._check_open()
+        c = self.client
+        pos_i, orn_i = p.getBasePositionAndOrientation(self.robot_id, physicsClientId=c)
+        v_i, w = p.getBaseVelocity(self.robot_id, physicsClientId=c)
+        R_i = np.array(p.getMatrixFromQuaternion(orn_i)).reshape(3, 3)
+        R = R_i @ self._inertial_R_link
+        r = R_i @ self._inertial_p_link  # inertial origin -> link origin, world axes
+        w = np.asarray(w)
+        v = np.asarray(v_i) + np.array(
+            [w[1] * r[2] - w[2] * r[1], w[2] * r[0] - w[0] * r[2], w[0] * r[1] - w[1] * r[0]]
+        )
+        return np.asarray(pos_i) + r, R, v, w
 
     # -- collision queries ------------------------------------------------------------------
     def _excluded(self, names: Iterable[str]) -> set[int]:
