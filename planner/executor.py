@@ -218,8 +218,19 @@ class ExecutionReport:
         )
 
 
-class _ComBalance:
-    """CoM impedance through the feet (module docstring): ``tau = H_i f``, ``f`` at the CoM."""
+class ComBalance:
+    """CoM impedance through the feet along ``traj`` (module docstring): ``tau = H_i f``.
+
+    Args:
+        robot: robot profile.
+        traj: the trajectory; its foot contacts share ``f`` in proportion to their planned
+            normal forces (a sample without loaded feet gets ``H_i = 0``).
+        omega: natural frequency ``omega_b`` [rad/s] of the impedance.
+
+    Attributes:
+        H: per sample, joint torques per unit force at the CoM [N m / N], shape (N, nu, 3).
+        com, vcom: planned CoM position [m] and velocity [m/s], world, shape (N, 3).
+    """
 
     def __init__(self, robot: Robot, traj: Trajectory, omega: float):
         m = robot.model
@@ -333,6 +344,29 @@ class Executor:
             return q, dq
         return q, np.concatenate([R.T @ v, R.T @ w, dq])
 
+    def _seat(self, q: np.ndarray, feet: Sequence[ContactState]) -> float:
+        """Place the robot at ``q``, lifted out of the bodies its ``feet`` penetrate in PyBullet.
+
+        PyBullet's foot hulls reach ~1.4 mm below Talos's sole frames (collision margin), so a
+        planned sole contact starts in penetration and the first step's impulse (measured:
+        576 and 931 N instead of 440 N per foot) pops the robot up. The robot is moved along
+        the deepest point's contact normal by its depth; returns the depth [m].
+        """
+        c = self.client
+        self.world.set_configuration(q)
+        links = {li for ct in feet for li in self._limb_links(ct.limb)}
+        deepest = None
+        for bid in self.world.body_ids if links else ():
+            for pt in p.getClosestPoints(self.rid, bid, 0.0, physicsClientId=c):
+                if pt[3] in links and (deepest is None or pt[8] < deepest[8]):
+                    deepest = pt
+        if deepest is None or deepest[8] >= 0:
+            return 0.0
+        q = np.array(q, dtype=float)
+        q[:3] -= deepest[8] * np.asarray(deepest[7])  # normal on the body, toward the robot
+        self.world.set_configuration(q)
+        return -float(deepest[8])
+
     def _attach(self, contact: ContactState) -> None:
         c = self.client
         lb = self.robot.limb(contact.limb)
@@ -442,8 +476,8 @@ class Executor:
         for limb in list(self._constraints):
             self._detach(limb)
         self._restore_collisions()
-        self.world.set_configuration(traj.q[0])
         contacts = list(traj.contacts)
+        self._seat(traj.q[0], [ct for ct in contacts if robot.limb(ct.limb).kind == "foot"])
         for ct in contacts:
             if robot.limb(ct.limb).kind == "hand":
                 self._attach(ct)
@@ -456,7 +490,7 @@ class Executor:
         kp = inertia * cfg.omega**2
         kd = 2.0 * inertia * cfg.omega
         tau_max = instantaneous_robot(robot).tau_max  # the motors: tau_max / 0.7 (connector)
-        balance = _ComBalance(robot, traj, cfg.balance_omega) if cfg.balance_omega > 0 else None
+        balance = ComBalance(robot, traj, cfg.balance_omega) if cfg.balance_omega > 0 else None
         tau_ff = np.nan_to_num(traj.tau) if cfg.feedforward else np.zeros_like(traj.tau)
         if cfg.feedforward:  # the URDF's viscous joint damping, which PyBullet simulates
             tau_ff = tau_ff + robot.model.damping[6:] * np.asarray(traj.dq[:, 6:])
@@ -624,4 +658,4 @@ def write_gif(frames: Sequence[np.ndarray], path: str | Path, fps: float = 20.0)
     return path
 
 
-__all__ = ["ExecutionReport", "Executor", "ExecutorConfig", "execute", "write_gif"]
+__all__ = ["ComBalance", "ExecutionReport", "Executor", "ExecutorConfig", "execute", "write_gif"]

@@ -5,8 +5,14 @@ path (:func:`planner.connector.connect`), its feasible duration window under the
 instantaneous and 3 s average torque limits (:func:`planner.connector.timing_window`), and
 its execution in PyBullet (:class:`planner.executor.Executor`) at the window's middle (or at
 ``fallback_duration`` [s] when no window exists, so that PyBullet shows what happens). Each
-segment starts from its planned first configuration (the executor resets the robot), so a
-segment's failure does not hide the next one's result.
+segment starts from its planned first configuration (the executor resets the robot, its
+grasps and collision filters), so a segment's failure does not hide the next one's result.
+A segment succeeds when it has a window and its execution has no fall, no lost grasp, no
+contact slipping ``slip_limit`` or more and its swing limb at its target at the end (a hand's
+grasp made).
+
+``connect_options`` are passed to :func:`~planner.connector.connect` (e.g. its
+``approach_distance``); the defaults are the connector's.
 
 Used by :mod:`brlv_gym` (``execute="pybullet"``) and ``brlv-plan --execute``.
 """
@@ -14,7 +20,7 @@ Used by :mod:`brlv_gym` (``execute="pybullet"``) and ``brlv-plan --execute``.
 from __future__ import annotations
 
 import itertools
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
 from planner.connector import connect, time_trajectory, timing_window
@@ -72,18 +78,31 @@ def execute_segment(
     *,
     fallback_duration: float = 2.0,
     dt: float = 0.01,
+    slip_limit: float = 0.02,
+    connect_options: Mapping | None = None,
 ) -> SegmentResult:
-    """Connect, time and execute the motion from key pose ``a`` to ``b`` (module docstring)."""
+    """Connect, time and execute the motion from key pose ``a`` to ``b`` (module docstring).
+
+    Args:
+        executor: the PyBullet executor (its world holds ``bodies``).
+        robot: robot profile.
+        a, b: consecutive key poses.
+        bodies: scene bodies.
+        fallback_duration: duration [s] executed when no timing window exists.
+        dt: sample spacing [s] of the timed trajectory.
+        slip_limit: largest contact slip [m] of a successful execution.
+        connect_options: keyword arguments of :func:`~planner.connector.connect`.
+    """
     planned = (float(a.brlv_max), float(b.brlv_max))
     try:
-        path = connect(robot, a, b, bodies)
+        path = connect(robot, a, b, bodies, **dict(connect_options or {}))
     except PlannerError as e:
         msg = f"connect: {e}"
         return SegmentResult(a.phase, b.phase, b.target_limb, None, 0.0, False, msg, planned)
     timing = timing_window(robot, path)
     window = (float(timing.t_min), float(timing.t_max)) if timing.feasible else None
     duration = 0.5 * (window[0] + window[1]) if window else float(fallback_duration)
-    report = executor.execute(time_trajectory(robot, path, duration, dt=dt))
+    report = executor.execute(time_trajectory(robot, path, duration, dt=dt), slip_limit=slip_limit)
     ok = window is not None and report.success
     reason = "" if ok else ("no feasible duration" if window is None else report.reason)
     return SegmentResult(

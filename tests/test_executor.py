@@ -1,15 +1,17 @@
-"""PyBullet execution of planned motions: holding, torque saturation, reports and frames."""
+"""PyBullet execution of planned motions: holding, torque saturation, balance, landing, reports."""
 
 from __future__ import annotations
 
+import dataclasses
 import json
 from functools import cache
 
 import numpy as np
+import pinocchio as pin
 from test_connector import climb_step_key_poses, paths
 
 from planner.connector import hold_trajectory, time_trajectory, torque_peaks
-from planner.executor import ExecutorConfig, execute, write_gif
+from planner.executor import ComBalance, ExecutorConfig, execute, write_gif
 from planner.robot import GRAVITY
 
 
@@ -60,3 +62,55 @@ def test_report_to_dict_is_json_and_gif_is_written(tmp_path):
     assert len(rep.frames) == 3 and rep.frames[0].shape == (60, 80, 3)
     out = write_gif(rep.frames, tmp_path / "hold.gif")
     assert out.read_bytes()[:6] == b"GIF89a"
+
+
+def test_com_balance_torques_make_the_ground_push_the_com():
+    """The balance torques H f are those of leg wrenches dF whose resultant is the force f at
+    the CoM, shared by the feet as their planned normal forces; on the floating base they act
+    as f applied at the CoM (Pinocchio's CoM Jacobian)."""
+    _, robot, states = climb_step_key_poses()
+    traj = hold_trajectory(robot, states[0], 0.1)
+    bal = ComBalance(robot, traj, 10.0)
+    f = np.array([30.0, -20.0, 50.0])
+    tau = bal.H[0] @ f
+    m, q = robot.model, np.asarray(traj.q[0])
+    data = m.createData()
+    com = pin.centerOfMass(m, data, q)
+    Jcom = pin.jacobianCenterOfMass(m, data, q)
+    pin.computeJointJacobians(m, data, q)
+    pin.updateFramePlacements(m, data)
+    feet = [(k, c) for k, c in enumerate(traj.contacts) if robot.limb(c.limb).kind == "foot"]
+    leg = np.zeros(len(tau), dtype=bool)
+    resultant, base = np.zeros(6), np.zeros(6)
+    shares = []
+    for k, c in feet:
+        idx = np.array([robot.joint_index(j) for j in robot.limb(c.limb).own_joints])
+        leg[idx] = True
+        fid = robot.limb(c.limb).frame_id
+        J = pin.getFrameJacobian(m, data, fid, pin.LOCAL_WORLD_ALIGNED)
+        Ja = J[:, 6 + idx]  # the leg's joints: tau_leg = -Ja^T dF
+        dF = np.linalg.lstsq(-Ja.T, tau[idx], rcond=None)[0]
+        np.testing.assert_allclose(-Ja.T @ dF, tau[idx], atol=1e-9)
+        r = data.oMf[fid].translation - com
+        resultant += np.concatenate([dF[:3], dF[3:] + np.cross(r, dF[:3])])
+        base += J[:, :6].T @ dF
+        shares.append((dF[2] / f[2], traj.wrenches[0, k, 2]))
+    np.testing.assert_allclose(tau[~leg], 0.0, atol=1e-12)
+    np.testing.assert_allclose(resultant, np.concatenate([f, np.zeros(3)]), atol=1e-9)
+    np.testing.assert_allclose(base, Jcom[:, :6].T @ f, atol=1e-9)
+    total = sum(fz for _, fz in shares)
+    for share, fz in shares:
+        assert abs(share - fz / total) < 1e-9
+
+
+def test_swing_limb_off_target_fails_the_run():
+    """A swing foot that ends 5 cm from the target it was meant to land on fails the run."""
+    scene, robot, _ = climb_step_key_poses()
+    tr = time_trajectory(robot, paths()[1], 2.0, dt=0.01)
+    ok = execute(robot, tr, scene.bodies)
+    target = tr.swing_target
+    moved = dataclasses.replace(target, position=target.position + [0.0, 0.05, 0.0])
+    rep = execute(robot, dataclasses.replace(tr, swing_target=moved), scene.bodies)
+    assert ok.success and ok.landing_error < 0.02, ok.reason
+    assert not rep.success and rep.reason.startswith("landing missed: right_foot")
+    assert abs(rep.landing_error - 0.05) < 0.01

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pinocchio as pin
+import pybullet
 import pytest
 
 from planner.exceptions import FrameNotFound, InvalidInput, PlannerError
@@ -185,3 +186,28 @@ def test_bad_input_raises_clear_errors(talos, talos_world):
     with pytest.raises(InvalidInput, match="Box or Cylinder"):
         PyBulletWorld(talos, ["not a body"])
     assert repr(Proximity(np.inf)) == "Proximity(inf)"
+
+
+def test_base_state_is_the_root_link_frame_and_its_twist(talos):
+    """base_state gives the root link frame (as link_pose) and its origin's velocity, which
+    matches the finite difference of the origin over a short step without gravity."""
+    rng = np.random.default_rng(3)
+    with PyBulletWorld(talos, timestep=1e-5) as world:
+        q = np.array(talos.q_reference)  # no self-contact: the links stay at rest
+        q[:3] = rng.uniform(-1.0, 1.0, 3)
+        q[3:7] = _random_configuration(talos, rng)[3:7]
+        world.set_configuration(q)
+        c = world.client
+        pybullet.setGravity(0, 0, 0, physicsClientId=c)
+        v0, w0 = [0.1, 0.2, -0.3], [0.5, -0.4, 0.8]
+        pybullet.resetBaseVelocity(world.robot_id, v0, w0, physicsClientId=c)
+        pos, R, v, w = world.base_state()
+        pos_l, R_l = world.link_pose(world.link_names[0])
+        np.testing.assert_allclose(pos, q[:3], atol=FK_TOL)
+        np.testing.assert_allclose(pos, pos_l, atol=FK_TOL)
+        np.testing.assert_allclose(R, R_l, atol=FK_TOL)
+        np.testing.assert_allclose(w, w0, atol=1e-9)
+        pybullet.stepSimulation(physicsClientId=c)
+        pos1, R1, v1, w1 = world.base_state()  # the free joints exchange momentum: midpoint
+        np.testing.assert_allclose((pos1 - pos) / 1e-5, (v + v1) / 2, atol=1e-3)
+        np.testing.assert_allclose(pin.log3(R1 @ R.T) / 1e-5, (w + w1) / 2, atol=1e-3)

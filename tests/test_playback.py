@@ -1,0 +1,88 @@
+"""Playback of the step ladder plan (0.15 m base distance, torque scale 1.0) in PyBullet.
+
+The planner's start state stands on both feet with the hands free, the weak spot of the
+executor before its CoM impedance (issue 5): the joint PD alone let the robot tip over.
+"""
+
+from __future__ import annotations
+
+from functools import cache
+
+import numpy as np
+
+from planner.connector import hold_trajectory
+from planner.executor import Executor, ExecutorConfig, execute
+from planner.playback import execute_states
+from planner.robot import load_robot
+from planner.sequencer import PlannerSession, SequencerConfig
+from scenes.generators import make_scene
+
+
+@cache
+def ladder_states():
+    """The plan's first four key poses: initial, then the right hand's remove, reach, suspend."""
+    scene = make_scene("step_ladder", base_distance=0.15)
+    robot = load_robot("talos", 1.0)
+    session = PlannerSession(scene, robot, config=SequencerConfig(max_backtracks=6))
+    session.start()
+    while not session.done and len(session.states) < 4:
+        session.attempt(0)
+    return scene, robot, session.states[:4]
+
+
+@cache
+def stand_report(balance_omega: float = ExecutorConfig.balance_omega):
+    scene, robot, states = ladder_states()
+    traj = hold_trajectory(robot, states[0], 3.0)
+    return execute(robot, traj, scene.bodies, ExecutorConfig(balance_omega=balance_omega))
+
+
+def test_start_state_has_both_feet_and_free_hands():
+    """The start state stands on the two feet only."""
+    _, _, states = ladder_states()
+    assert [s.phase for s in states] == ["initial", "remove", "reach", "suspend"]
+    assert sorted(c.limb for c in states[0].contacts) == ["left_foot", "right_foot"]
+
+
+def test_start_state_stands_for_3_s():
+    """Held 3 s on its feet: no fall, slips < 2 cm, torques within the instantaneous limit,
+    base tilt below 0.01 rad and a measured BRLV that of the plan (no contact impulse)."""
+    _, _, states = ladder_states()
+    rep = stand_report()
+    assert rep.success and not rep.fall, rep.reason
+    assert max(rep.max_slip.values()) < 0.02
+    assert rep.peak_tau_ratio <= 1.0 + 1e-9 and rep.saturation == 0.0
+    assert rep.base_tilt.max() < 0.01
+    assert rep.peak_brlv < states[0].brlv_max + 0.05
+
+
+def test_joint_pd_alone_lets_the_standing_robot_tip():
+    """Without the CoM impedance the tilt grows exponentially (an inverted pendulum on ankle
+    gains of a few N m/rad): ten times the balanced tilt after 3 s, and growing."""
+    rep, ref = stand_report(0.0), stand_report()
+    assert rep.base_tilt[-1] > 10 * ref.base_tilt[-1]
+    half = len(rep.times) // 2
+    assert rep.base_tilt[-1] > 4 * rep.base_tilt[half:].min()
+
+
+def test_first_four_states_execute():
+    """initial -> remove -> reach -> suspend of the right hand: every segment timed and executed
+    without fall or lost grasp, slips < 2 cm, motors within their limit, the grasp made."""
+    scene, robot, states = ladder_states()
+    with Executor(robot, scene.bodies) as ex:
+        segs = execute_states(ex, robot, states, scene.bodies)
+    assert [(s.start_phase, s.end_phase) for s in segs] == [
+        ("initial", "remove"),
+        ("remove", "reach"),
+        ("reach", "suspend"),
+    ]
+    for seg in segs:
+        rep = seg.report
+        assert seg.success, f"{seg.start_phase}->{seg.end_phase}: {seg.reason}"
+        assert seg.window[0] <= seg.duration <= seg.window[1]
+        assert max(rep.max_slip.values()) < 0.02
+        assert rep.peak_tau_ratio <= 1.0 + 1e-9
+    reach = segs[1].report
+    assert reach.landing_error < ExecutorConfig.grasp_slip
+    assert np.isnan(segs[0].report.landing_error)
+    assert "right_hand" in segs[2].report.contact_limbs
