@@ -7,7 +7,10 @@ remove, reach, suspend; the same hand-built sequence as ``tests/test_connector.p
   :func:`~planner.connector.time_trajectory` (61 samples, dynamic wrench QP per sample), the
   :func:`~planner.connector.timing_window` search and the window found;
 * PyBullet: real-time factor while executing each transition (1 kHz, torque control) at a
-  feasible duration, and the cost of one 320 x 240 TinyRenderer frame.
+  feasible duration, and the cost of one 320 x 240 TinyRenderer frame;
+* the step ladder's planned start state (0.15 m base distance, torque scale 1.0: both feet,
+  hands free) held for 3 s, with the executor's CoM impedance and without it (joint PD
+  only: the robot tips, see :mod:`planner.executor`).
 
 Run: ``.venv/bin/python bench/bench_execution.py``.
 """
@@ -25,8 +28,29 @@ import itertools
 
 from test_connector import climb_step_key_poses
 
-from planner.connector import connect, time_trajectory, timing_window
+from planner.connector import connect, hold_trajectory, time_trajectory, timing_window
 from planner.executor import Executor, ExecutorConfig
+from planner.robot import load_robot
+from planner.sequencer import PlannerSession, SequencerConfig
+from scenes.generators import make_scene
+
+
+def bench_stand() -> None:
+    """The step ladder's start state (feet only) held 3 s, with and without the balance."""
+    scene = make_scene("step_ladder", base_distance=0.15)
+    robot = load_robot("talos", 1.0)
+    session = PlannerSession(scene, robot, config=SequencerConfig(max_backtracks=6))
+    session.start()
+    traj = hold_trajectory(robot, session.initial, 3.0)
+    print(f"{'stand 3 s, feet only':<28}{'RTF':>6}{'tilt [rad]':>12}{'slip [mm]':>11}  result")
+    for name, omega in (("CoM impedance", ExecutorConfig.balance_omega), ("joint PD only", 0.0)):
+        with Executor(robot, scene.bodies, ExecutorConfig(balance_omega=omega)) as ex:
+            rep = ex.execute(traj)
+        slip = max(rep.max_slip.values()) * 1e3
+        print(
+            f"{name:<28}{rep.real_time_factor:>6.2f}{rep.base_tilt.max():>12.3f}{slip:>11.1f}"
+            f"  {rep.reason}"
+        )
 
 
 def main() -> None:
@@ -69,6 +93,8 @@ def main() -> None:
             ex.render(320, 240)
             frames.append(time.perf_counter() - t)
     print(f"render 320x240 TinyRenderer: median {statistics.median(frames) * 1e3:.1f} ms/frame")
+    print()
+    bench_stand()
 
 
 if __name__ == "__main__":
