@@ -28,7 +28,7 @@ executed every committed transition without a fall.
 Output in ``--out``: ``episodes.csv`` (one row per episode and selector, with the wall seed,
 the selector and the env version, appended and flushed as episodes finish), ``results.json``
 (settings, rows and the per-selector summary, rewritten atomically after every episode),
-``selectors.png`` (success rate, backtracks, height per selector), ``brlv.png`` (BRLV
+``selectors.png`` (success rate, transitions, backtracks, height per selector), ``brlv.png`` (BRLV
 distributions) and the summary table in the terminal. ``--resume`` keeps the finished rows
 of a killed run and runs only the missing (selector, wall) pairs.
 """
@@ -188,6 +188,7 @@ def _atomic_json(path: Path, data) -> None:
     with os.fdopen(fd, "w") as f:
         json.dump(data, f, indent=1, allow_nan=True)
         f.write("\n")
+    os.chmod(tmp, 0o644)  # mkstemp creates 0600 files
     os.replace(tmp, path)
 
 
@@ -274,20 +275,22 @@ def plot(rows: list[dict], selectors, out: Path) -> list[Path]:
     names = [s for s in selectors if any(r["selector"] == s for r in rows)]
     col = {n: [r for r in rows if r["selector"] == n] for n in names}
     x = np.arange(len(names))
-    fig, ax = plt.subplots(1, 3, figsize=(13, 3.8))
+    fig, ax = plt.subplots(1, 4, figsize=(16, 3.8))
     succ = [np.mean([_num(r["success"]) for r in col[n]]) for n in names]
-    ax[0].bar(x, succ, color="tab:green")
-    ax[0].set_ylim(0, 1)
+    ax[0].bar(x + 1, succ, color="tab:green")
+    for xi, v in zip(x + 1, succ, strict=True):
+        ax[0].annotate(f"{100 * v:.0f}%", (xi, v), ha="center", va="bottom")
+    ax[0].set_ylim(0, 1.05)
     ax[0].set_title("success rate")
-    for i, key, title in ((1, "backtracks", "backtracks per wall"), (2, "height", "height [m]")):
+    panels = ((1, "transitions", "transitions (deepest)"), (2, "backtracks", "backtracks"))
+    for i, key, title in (*panels, (3, "height", "height reached [m]")):
         data = [[_num(r[key]) for r in col[n]] for n in names]
         ax[i].boxplot(data, showmeans=True)
-        ax[i].set_xticks(x + 1)
         ax[i].set_title(title)
-    ax[0].set_xticks(x)
     for a in ax:
+        a.set_xticks(x + 1)
         a.set_xticklabels(names, rotation=20)
-    fig.suptitle(f"{len(col[names[0]]) if names else 0} rock walls per selector")
+    fig.suptitle(f"{len(col[names[0]]) if names else 0} rock walls per selector (mean: triangle)")
     fig.tight_layout()
     p1 = out / "selectors.png"
     fig.savefig(p1, dpi=110)
