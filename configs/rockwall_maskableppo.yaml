@@ -1,7 +1,7 @@
 # The shipped demonstration policy (agents/policies/rockwall_maskableppo/):
 #   python train.py --config configs/rockwall_maskableppo.yaml
-# torque_scale 1.0: at the rock wall's default (0.7) and below, episodes are near-trivial
-# today (the planner rarely commits a transition); see docs/benchmark.md.
+# torque_scale 1.0: at the rock wall's default (0.7) fewer walls allow any transition
+# (greedy: 2 of 20 walls vs 7 of 20 at 1.0); see docs/benchmark.md.
 env_id: brlv_gym/RockWall-v0
 env_kwargs: {torque_scale: 1.0}
 algo: MaskablePPO
