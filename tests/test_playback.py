@@ -9,6 +9,7 @@ from __future__ import annotations
 from functools import cache
 
 import numpy as np
+import pytest
 
 from planner.connector import hold_trajectory
 from planner.executor import Executor, ExecutorConfig, execute
@@ -19,15 +20,20 @@ from scenes.generators import make_scene
 
 
 @cache
-def ladder_states():
-    """The plan's first four key poses: initial, then the right hand's remove, reach, suspend."""
+def ladder_plan(n: int = 4):
+    """The plan's first ``n`` key poses (as ``brlv-plan``: first alternative, 6 backtracks)."""
     scene = make_scene("step_ladder", base_distance=0.15)
     robot = load_robot("talos", 1.0)
     session = PlannerSession(scene, robot, config=SequencerConfig(max_backtracks=6))
     session.start()
-    while not session.done and len(session.states) < 4:
+    while not session.done and len(session.states) < n:
         session.attempt(0)
-    return scene, robot, session.states[:4]
+    return scene, robot, session.states[:n]
+
+
+def ladder_states():
+    """Initial state, then the right hand's remove, reach and suspend."""
+    return ladder_plan(4)
 
 
 @cache
@@ -86,3 +92,18 @@ def test_first_four_states_execute():
     assert reach.landing_error < ExecutorConfig.grasp_slip
     assert np.isnan(segs[0].report.landing_error)
     assert "right_hand" in segs[2].report.contact_limbs
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="connector: swing_path does not check the target body between via 2 and the "
+    "approach point (sigma 0.6-0.8); the left fingertips cross step4's front edge at sigma "
+    "~0.72 (20 mm deep in the connector's own hulls), 9 cm before the target, and catch it",
+)
+def test_left_hand_reach_makes_its_grasp():
+    """The left hand's reach onto step 4 ends with the grasp made."""
+    scene, robot, states = ladder_plan(6)
+    assert [s.phase for s in states[4:]] == ["remove", "reach"]
+    with Executor(robot, scene.bodies) as ex:
+        (seg,) = execute_states(ex, robot, states[4:], scene.bodies)
+    assert seg.success, seg.reason
