@@ -45,7 +45,11 @@ velocity motors disabled (``VELOCITY_CONTROL`` with zero force) and the torques 
 Contacts:
 
 * feet: the foot links and the scene bodies get friction ``mu`` of the contact
-  (PyBullet multiplies the two bodies' coefficients; the bodies get 1.0);
+  (PyBullet multiplies the two bodies' coefficients; the bodies get 1.0). PyBullet's foot
+  hulls reach ~1.4 mm below Talos's sole frames, so the robot is first lifted out of that
+  penetration (along the contact normal): otherwise the first step's impulse (measured 576
+  and 931 N instead of ~440 N per foot) pops it up and the measured BRLV peaks at 1.5 at
+  ``t = 0``. Slips therefore start at ~1.4 mm (the lift);
 * hands: a ``JOINT_FIXED`` constraint from the hand's contact frame to its planned pose in the
   world, whose ``maxForce`` is the largest force component of the hand's BRLV normaliser
   ``F_max = M+ F_cst + F0`` (its TFM limits); collisions between the hand's links and the
