@@ -19,13 +19,12 @@ from __future__ import annotations
 import json
 import math
 from collections.abc import Sequence
-from dataclasses import asdict, fields, is_dataclass
+from dataclasses import asdict, is_dataclass
 
 import gymnasium as gym
 import numpy as np
 
-from planner.optimizer import OptimizerConfig
-from planner.sequencer import SequencerConfig
+from planner.sequencer import SequencerConfig, sequencer_config_from_dict
 
 #: Rock walls used for training (reset draws uniformly from this range).
 TRAIN_SEEDS = range(0, 10_000)
@@ -37,31 +36,15 @@ VALIDATION_SEED_START = 20_000
 
 
 def sequencer_from_data(data: dict | SequencerConfig | None) -> SequencerConfig | None:
-    """A :class:`SequencerConfig` from a dict of its fields (``None`` passes through).
+    """A :class:`SequencerConfig` from a dict of its fields (``None`` passes through); the
+    wall-time budget defaults to infinite (:func:`planner.sequencer.sequencer_config_from_dict`).
 
     Raises:
         ValueError: an unknown field name (the valid ones are listed).
     """
     if data is None or isinstance(data, SequencerConfig):
         return data
-    data = dict(data)
-    valid = {f.name for f in fields(SequencerConfig)}
-    unknown = set(data) - valid
-    if unknown:
-        raise ValueError(f"unknown sequencer fields {sorted(unknown)}; valid: {sorted(valid)}")
-    opt = data.pop("optimizer", None)
-    if isinstance(opt, dict):
-        ovalid = {f.name for f in fields(OptimizerConfig)}
-        bad = set(opt) - ovalid
-        if bad:
-            raise ValueError(f"unknown optimizer fields {sorted(bad)}; valid: {sorted(ovalid)}")
-        data["optimizer"] = OptimizerConfig(**opt)
-    elif opt is not None:
-        data["optimizer"] = opt
-    if "limb_order" in data:
-        data["limb_order"] = tuple(data["limb_order"])
-    data.setdefault("max_time", math.inf)
-    return SequencerConfig(**data)
+    return sequencer_config_from_dict({"max_time": math.inf, **dict(data)})
 
 
 def env_kwargs_from_data(data: dict | None) -> dict:

@@ -16,7 +16,7 @@ from brlv_gym.observation import ObservationEncoder
 from planner.exceptions import PlannerError
 from planner.plan_io import save_plan
 from planner.robot import load_robot
-from planner.sequencer import PlannerSession, SequencerConfig
+from planner.sequencer import PlannerSession, SequencerConfig, sequencer_config_from_dict
 from scenes import SCENES, make_scene
 
 #: Scenes whose generator takes a ``seed``: a new one is drawn at every reset.
@@ -110,9 +110,9 @@ class ClimbEnv(gym.Env):
 
     ``scene`` (a name of :data:`scenes.SCENES`), ``scene_params`` (generator keywords),
     ``robot`` (``"talos"`` or ``"g1"``), ``torque_scale`` (default: the scene's), ``n_slots``,
-    ``sequencer`` (:class:`planner.sequencer.SequencerConfig`; default: state budget 300,
-    backtrack budget 50, no time budget), the reward weights above, ``execute``
-    (``"none"`` or ``"pybullet"``), ``render_mode`` (``"rgb_array"``: a PyBullet
+    ``sequencer`` (:class:`planner.sequencer.SequencerConfig` or a dict of its fields;
+    default: state budget 300, backtrack budget 50, no time budget), the reward weights
+    above, ``execute`` (``"none"`` or ``"pybullet"``), ``render_mode`` (``"rgb_array"``: a PyBullet
     TinyRenderer picture of the last committed state; ``"human"``: a PyBullet GUI window).
 
     Wall-clock figures are kept out of ``info`` (Gymnasium's checker compares the infos of
@@ -175,6 +175,8 @@ class ClimbEnv(gym.Env):
         ref = self._fixed_scene or make_scene(scene, **{**self.scene_params, "seed": 0})
         ts = torque_scale if torque_scale is not None else ref.planner.get("torque_scale", 0.4)
         self.robot = load_robot(robot, float(ts))
+        if isinstance(sequencer, dict):  # plain data, e.g. gym.make(..., sequencer={...})
+            sequencer = sequencer_config_from_dict({"max_time": math.inf, **sequencer})
         self.sequencer = sequencer or SequencerConfig(max_time=math.inf)
         self.n_slots = n_slots
         self.weights = {

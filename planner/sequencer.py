@@ -40,7 +40,7 @@ from __future__ import annotations
 import logging
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field, fields, replace
 
 import numpy as np
 import pinocchio as pin
@@ -97,6 +97,35 @@ class SequencerConfig:
     ik_max_iterations: int = 200
     goal_height: float | None = None
     start_stance: str = "start"
+
+
+def sequencer_config_from_dict(data: dict) -> SequencerConfig:
+    """A :class:`SequencerConfig` from plain data (JSON / YAML): a dict of its fields, with
+    ``optimizer`` a dict of :class:`planner.optimizer.OptimizerConfig` fields and
+    ``limb_order`` a list.
+
+    Raises:
+        InvalidInput: not a dict, or an unknown field (the valid ones are listed).
+    """
+    if not isinstance(data, dict):
+        raise InvalidInput("sequencer", data, "must be a dict of SequencerConfig fields")
+    data = dict(data)
+    valid = {f.name for f in fields(SequencerConfig)}
+    unknown = sorted(set(data) - valid)
+    if unknown:
+        raise InvalidInput("sequencer", unknown, f"unknown fields; valid: {sorted(valid)}")
+    opt = data.get("optimizer")
+    if isinstance(opt, dict):
+        ovalid = {f.name for f in fields(OptimizerConfig)}
+        bad = sorted(set(opt) - ovalid)
+        if bad:
+            raise InvalidInput(
+                "sequencer.optimizer", bad, f"unknown fields; valid: {sorted(ovalid)}"
+            )
+        data["optimizer"] = OptimizerConfig(**opt)
+    if "limb_order" in data:
+        data["limb_order"] = tuple(data["limb_order"])
+    return SequencerConfig(**data)
 
 
 @dataclass(frozen=True)
@@ -214,6 +243,7 @@ class _Frame:
     reach: RobotState | None = None
     suspend: RobotState | None = None
     committed_once: bool = False
+    load: RobotState | None = None  # the state whose BRLV drove the last ranking
 
 
 def _excluded(frame: _Frame) -> tuple[str, ...]:
@@ -716,13 +746,12 @@ class PlannerSession:
             reason = seq.last_reason
             frame.failure = seq.last_failure
             if seq.last_failure is not None:  # reselect with the failure BRLV
-                frame.alternatives = seq.rank(
-                    frame.remove,
-                    frame.limb,
-                    seq.last_failure,
-                    _excluded(frame),
-                    len(self._frames),
-                )
+                frame.load = seq.last_failure
+            # the selector is asked again after every failure (with the last load state when
+            # this one left none): a greedy order does not change, a policy sees the update
+            frame.alternatives = seq.rank(
+                frame.remove, frame.limb, frame.load, _excluded(frame), len(self._frames)
+            )
             if not self._open(frame):
                 self._pending = None
                 self._backtrack(frame.failure)
@@ -813,9 +842,9 @@ class PlannerSession:
             seq.check_budget()
             frame = frames.pop()
             frame.reach = frame.suspend = frame.choice = None
-            load = failure if failure is not None else frame.remove
+            frame.load = failure if failure is not None else frame.remove
             frame.alternatives = seq.rank(
-                frame.remove, frame.limb, load, _excluded(frame), len(frames)
+                frame.remove, frame.limb, frame.load, _excluded(frame), len(frames)
             )
             if self._open(frame):
                 return
@@ -947,4 +976,5 @@ __all__ = [
     "TransitionRecord",
     "default_selector",
     "plan",
+    "sequencer_config_from_dict",
 ]

@@ -60,7 +60,7 @@ def test_sequencer_config_from_json_data():
     assert isinstance(cfg, SequencerConfig)
     assert cfg.max_backtracks == 3 and cfg.optimizer.max_iterations == 7
     assert cfg.max_time == float("inf")
-    with pytest.raises(ValueError, match="unknown sequencer fields"):
+    with pytest.raises(ValueError, match="max_bactracks"):
         sequencer_from_data({"max_bactracks": 3})
 
 

@@ -284,3 +284,14 @@ def test_pybullet_execution_of_each_committed_transition():
         assert env.action_masks().any()
         _, r, term2, _, info2 = env.step(0)  # stepping on after the end changes nothing
         assert term2 and r == 0.0 and info2["transitions"] == info["transitions"]
+
+
+def test_sequencer_as_plain_data():
+    """gym.make(..., sequencer={...}) builds the SequencerConfig; unknown fields are named."""
+    order = ["right_hand", "left_hand", "right_foot", "left_foot"]
+    env = gym.make("brlv_gym/CarEntry-v0", sequencer={"max_backtracks": 3, "limb_order": order})
+    cfg = env.unwrapped.sequencer
+    assert cfg.max_backtracks == 3 and cfg.max_time == math.inf
+    assert cfg.limb_order == tuple(order)
+    with pytest.raises(ValueError, match="max_backtrack"):
+        ClimbEnv(scene="car_entry", sequencer={"max_backtrack": 3})
