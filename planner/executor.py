@@ -523,8 +523,6 @@ class Executor:
             qa_ref = (1 - a) * qa_ref_all[i0] + a * qa_ref_all[i0 + 1]
             dqa_ref = (1 - a) * dqa_ref_all[i0] + a * dqa_ref_all[i0 + 1]
             ff = (1 - a) * tau_ff[i0] + a * tau_ff[i0 + 1]
-            q_base_ref = (1 - a) * data_q[i0, :3] + a * data_q[i0 + 1, :3]
-            R_base_ref = pin.Quaternion(data_q[i0 if a < 0.5 else i0 + 1, 3:7]).matrix()
             if balance is None:
                 js = p.getJointStates(self.rid, self._joints, physicsClientId=c)
                 qa = np.array([s[0] for s in js])
@@ -554,6 +552,8 @@ class Executor:
                     self._ignore_grasped(traj.swing_target)
                     closing = False
             pos, R = self.world.link_pose(base_link)
+            q_base_ref = (1 - a) * data_q[i0, :3] + a * data_q[i0 + 1, :3]
+            R_base_ref = pin.Quaternion(data_q[i0 if a < 0.5 else i0 + 1, 3:7]).matrix()
             tilt = _quat_angle(R, R_base_ref)
             slip, wr = [], []
             for ct in contacts:
