@@ -310,13 +310,23 @@ def swing_path(
         sp = spline([p0, *via, p3, p4])
         worst = None
         for sigma in np.linspace(0.0, knots[3], check_samples + 1)[1:-1]:
-            skip = (start_bodies if sigma < knots[1] else []) + (
-                end_bodies if sigma > knots[2] else []
-            )
-            dist, n, b = shapes.clearance(sp(sigma), rot(sigma), skip)
+            near_end = sigma > knots[2]
+            skip = (start_bodies if sigma < knots[1] else []) + (end_bodies if near_end else [])
+            x, R = sp(sigma), rot(sigma)
+            dist, n, b = shapes.clearance(x, R, skip)
             n = away(n, b)
             if dist < 0.5 * margin and (worst is None or dist < worst[0]):
                 worst = (dist, n, sigma)
+            if near_end and end_bodies:
+                # the target body itself between via 2 and the approach point: the margin is
+                # not required there (the hand closes on it) but it may not be penetrated
+                # (measured: fingertips 20 mm inside a tread's front edge 9 cm before the
+                # target caught the edge in PyBullet)
+                others = [k for k in range(len(bodies)) if k not in end_bodies]
+                d_end, n_end, b_end = shapes.clearance(x, R, others)
+                eff = d_end + 0.5 * margin  # < 0.5 margin exactly when penetrating
+                if d_end < 0 and (worst is None or eff < worst[0]):
+                    worst = (eff, away(n_end, b_end), sigma)
         if worst is None:
             break
         dist, n, sigma = worst

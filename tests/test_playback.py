@@ -9,7 +9,6 @@ from __future__ import annotations
 from functools import cache
 
 import numpy as np
-import pytest
 
 from planner.connector import hold_trajectory
 from planner.executor import Executor, ExecutorConfig, execute
@@ -94,12 +93,6 @@ def test_first_four_states_execute():
     assert "right_hand" in segs[2].report.contact_limbs
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="connector: swing_path does not check the target body between via 2 and the "
-    "approach point (sigma 0.6-0.8); the left fingertips cross step4's front edge at sigma "
-    "~0.72 (20 mm deep in the connector's own hulls), 9 cm before the target, and catch it",
-)
 def test_left_hand_reach_makes_its_grasp():
     """The left hand's reach onto step 4 ends with the grasp made."""
     scene, robot, states = ladder_plan(6)
