@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-DOCS = ("README.md", "docs/env.md")
+DOCS = ("README.md", "docs/env.md", "docs/benchmark.md")
 
 
 def _blocks(name: str) -> list[str]:
