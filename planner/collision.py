@@ -395,13 +395,18 @@ class CollisionChecker:
         self_margin: float = 0.0,
         gain: float = 1.0,
         with_clearance: bool = False,
+        hold_inside: bool = False,
     ) -> tuple[np.ndarray, ...]:
         """Linearised constraints ``G dq <= h`` keeping nearby pairs apart.
 
         Each pair closer than ``activation`` [m] gives the row of
         ``distance + d(distance)/dq dq >= margin`` (``self_margin`` for self pairs), written
         ``-d(distance)/dq dq <= gain (distance - margin)``; ``gain`` in (0, 1] lets a step use
-        only part of the remaining distance (a velocity damper).
+        only part of the remaining distance (a velocity damper). With ``hold_inside``, a pair
+        already closer than its margin but not penetrating only may not come closer (its
+        margin becomes its distance), and a penetrating pair is pushed back to 0: a posture
+        accepted at a small clearance can then still move where the margin cannot be
+        restored (e.g. a wrist fixed by its grasp 2 mm under the next tread).
 
         Returns:
             G: shape (A, nv); h: shape (A,) [m]; with ``with_clearance`` the distances (A,).
@@ -441,7 +446,10 @@ class CollisionChecker:
         if is_self.any():
             grad[is_self] += normal_rows(jb[is_self], p2[is_self], n[is_self])
         G = -grad
-        h = gain * (dist - np.where(is_self, self_margin, margin))
+        m = np.where(is_self, self_margin, margin)
+        if hold_inside:
+            m = np.minimum(m, np.maximum(dist, 0.0))
+        h = gain * (dist - m)
         return (G, h, dist) if with_clearance else (G, h)
 
     def min_clearance(

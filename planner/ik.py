@@ -229,6 +229,7 @@ def solve_ik(
     activation: float = 0.05,
     collision_gain: float = 0.8,
     self_collision: bool = True,
+    hold_inside_margin: bool = True,
     touch_distance: float = 0.01,
     reach_margin: float | None = None,
     stall_iterations: int = 8,
@@ -263,6 +264,11 @@ def solve_ik(
         activation: pairs enter the QP when their clearance is below this [m].
         collision_gain: fraction of the clearance one step may use, in (0, 1].
         self_collision: also keep the robot clear of itself.
+        hold_inside_margin: pairs already closer than ``margin`` (but not penetrating) are
+            only kept from coming closer instead of being pushed back out to ``margin``
+            (:meth:`CollisionChecker.linear_constraints`, ``hold_inside``): otherwise a
+            posture accepted a few mm from a body it cannot move away from (a wrist fixed
+            by its grasp under the next tread) makes every later IK from it stall.
         touch_distance: a contact's distal spheres are not checked against the bodies
             within this distance [m] of its target point.
         reach_margin: a target farther than ``limb.length + reach_margin`` [m] from the
@@ -338,7 +344,15 @@ def solve_ik(
             b[-3:] = ec
         if check_collisions:
             G, h, active = checker.linear_constraints(
-                d, activation, margin, ignore, self_collision, 0.0, collision_gain, True
+                d,
+                activation,
+                margin,
+                ignore,
+                self_collision,
+                self_margin=0.0,
+                gain=collision_gain,
+                with_clearance=True,
+                hold_inside=hold_inside_margin,
             )
             G = G[:, free]
             clearance = float(active.min()) if len(active) else np.inf

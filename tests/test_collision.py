@@ -105,6 +105,31 @@ def test_linearisation_matches_finite_differences(talos):
         assert fd == pytest.approx(grad @ dq, abs=2e-6 + 0.05 * abs(fd))
 
 
+def test_hold_inside_keeps_close_pairs_from_approaching_only(talos):
+    """hold_inside: rows inside the margin become "no closer" (h = 0), penetrating ones push
+    back to contact (h = gain x distance < 0), rows beyond the margin are unchanged."""
+    knee = Box([0.3, 0.3, 0.1], [0.05, 0.1, 0.5], name="through_knee")
+    bodies = (*_bodies(), knee)
+    checker = CollisionChecker(talos, bodies)
+    m = talos.model
+    d = m.createData()
+    q = _perturbed(talos, 3, 0.2)
+    pin.computeJointJacobians(m, d, q)
+    margin, gain = 0.05, 0.8
+    G0, h0, dist = checker.linear_constraints(
+        d, 0.3, margin, self_collision=False, gain=gain, with_clearance=True
+    )
+    G1, h1 = checker.linear_constraints(
+        d, 0.3, margin, self_collision=False, gain=gain, hold_inside=True
+    )
+    inside = (dist >= 0) & (dist < margin)
+    assert inside.any() and (dist < 0).any() and (dist >= margin).any()
+    np.testing.assert_array_equal(G0, G1)
+    assert np.all(h0[inside] < 0) and np.all(h1[inside] == 0.0)
+    np.testing.assert_allclose(h1[dist < 0], gain * dist[dist < 0])
+    np.testing.assert_array_equal(h1[dist >= margin], h0[dist >= margin])
+
+
 def test_penetration_is_negative_and_self_collision_detected(talos):
     """A box through the knee gives a negative distance; crossed legs collide."""
     knee = Box([0.3, 0.3, 0.1], [0.05, 0.1, 0.5], name="through_knee")
