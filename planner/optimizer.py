@@ -66,6 +66,14 @@ class OptimizerConfig:
         fd_fallback: when the Eq. 6-7 step does not lower the merit, line-search along a
             finite-difference gradient of the merit in the CoM's (x, y) instead.
         fd_step: finite-difference step [m].
+        scan_step: support scan: when no step lowers the merit and no feasible state was
+            found yet, the CoM target walks from the current CoM toward the contacts'
+            capacity-weighted centre (:func:`support_point`) by this much per evaluation [m],
+            each IK warm-started by the previous one, until a state is feasible; the loop
+            then resumes from it. The merit is not monotone along that path (measured on the
+            step ladder's one-foot stance: 1.09 at 21 cm behind the foot, 1.15 at 17 cm,
+            feasible at 11-13 cm), so descent alone stops in front of the feasible window.
+        scan_steps: most evaluations of the scan (0: off).
     """
 
     solver: str = "daqp"
@@ -84,6 +92,8 @@ class OptimizerConfig:
     fd_step: float = 0.005
     violation_penalty: float = 1.0e4
     ik_solver: str = "daqp"
+    scan_step: float = 0.02
+    scan_steps: int = 15
 
     def __post_init__(self):
         check_solver(self.solver)
@@ -191,6 +201,14 @@ def com_step(
     return gain * delta
 
 
+def support_point(contacts: Sequence[ContactState]) -> np.ndarray:
+    """Centre of the contact points weighted by their normal-force capacity ``F_max[2]``
+    (the BRLV normaliser of ``f_z``) [m], world, shape (3,): over the foot for one foot and two
+    hands, where the feet carry most of the weight."""
+    w = np.array([max(float(c.limits.f_max()[2]), 1e-9) for c in contacts])
+    return (w[:, None] * np.array([c.position for c in contacts])).sum(axis=0) / w.sum()
+
+
 def _clip(v: np.ndarray, n: float) -> np.ndarray:
     norm = float(np.linalg.norm(v))
     return v if norm <= n or norm == 0 else v * (n / norm)
@@ -272,7 +290,7 @@ def optimize_robot_state(
     timers = {"ik": 0.0, "qp": 0.0}
     evaluations = 0
 
-    def evaluate(target: np.ndarray, q_start: np.ndarray) -> _Eval:
+    def evaluate(target: np.ndarray, q_start: np.ndarray, hold: bool = True) -> _Eval:
         nonlocal evaluations
         evaluations += 1
         t0 = time.perf_counter()
@@ -284,7 +302,7 @@ def optimize_robot_state(
             bodies,
             solver=cfg.ik_solver,
             max_iterations=cfg.ik_max_iterations,
-            soft_targets=holds,
+            soft_targets=holds if hold else (),
             soft_weight=cfg.free_limb_hold,
         )
         timers["ik"] += time.perf_counter() - t0
@@ -348,6 +366,28 @@ def optimize_robot_state(
             g[axis] = (trial.merit - cur.merit) / h
         return _clip(-g * cfg.max_step / max(float(np.linalg.norm(g)), 1e-12), cfg.max_step)
 
+    def support_scan(cur: _Eval) -> _Accepted | None:
+        """Walk the CoM target toward :func:`support_point` until a state is feasible."""
+        goal = support_point(contacts) * np.array([1.0, 1.0, 0.0])
+        start = cur.com * np.array([1.0, 1.0, 0.0])
+        n = float(np.linalg.norm(goal - start))
+        if n < cfg.min_step:
+            return None
+        direction = (goal - start) / n
+        q_k = cur.q
+        for k in range(1, cfg.scan_steps + 1):
+            d_k = min(k * cfg.scan_step, n)
+            target_k = cur.com + d_k * direction
+            trial = evaluate(target_k, q_k, hold=False)  # free limbs follow the body
+            if not trial.ik.converged:
+                return None
+            if trial.sol is not None and trial.sol.feasible:
+                return _Accepted(trial, target_k)
+            q_k = trial.q
+            if d_k >= n:
+                return None
+        return None
+
     history: list[IterationRecord] = []
     # best states by (max |BRLV| to 1e-3, BRLV norm): among feasible ones, and among all
     best: tuple[tuple[float, float], int, _Eval] | None = None
@@ -359,6 +399,7 @@ def optimize_robot_state(
     prev_merit = np.inf
     last_source: str | None = None
     last_step: np.ndarray | None = None
+    scanned = False
     for it in range(cfg.max_iterations):
         if not cur.ik.converged:
             history.append(record(it, target, cur, np.zeros(3)))
@@ -394,6 +435,10 @@ def optimize_robot_state(
         if accepted is None and cur.sol is not None and cfg.fd_fallback:
             accepted = line_search(cur, fd_direction(cur), cfg.max_halvings)
             source = "fallback"
+        if accepted is None and best is None and not scanned and cfg.scan_steps > 0:
+            scanned = True
+            accepted = support_scan(cur)
+            source = "scan"
         if accepted is not None:
             last_source, last_step = source, accepted.com_target - cur.com
             target = accepted.com_target
