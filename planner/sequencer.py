@@ -83,6 +83,8 @@ class SequencerConfig:
         ik_max_iterations: iteration cap of the reach IK calls.
         goal_height: overrides ``scene.goal["height"]`` [m] when set.
         start_stance: name of the scene stance to start from.
+        reach_steps: the reach IK's homotopy seed moves the limb to the candidate through
+            ``reach_steps - 1`` intermediate poses (< 2: off).
     """
 
     optimizer: OptimizerConfig = field(default_factory=lambda: OptimizerConfig(max_iterations=20))
@@ -97,6 +99,7 @@ class SequencerConfig:
     ik_max_iterations: int = 200
     goal_height: float | None = None
     start_stance: str = "start"
+    reach_steps: int = 3
 
 
 @dataclass(frozen=True)
@@ -335,6 +338,27 @@ class _Sequencer:
             return None
         return np.array(ik.q) if ik.converged else None
 
+    def _homotopy(self, remove: RobotState, new: ContactState, contacts, com):
+        """Seed through intermediate targets: the limb's contact frame moved from its pose at
+        ``remove.q`` toward ``new`` in ``reach_steps`` IK solves, each warm-started by the
+        previous one (a far target fails the IK's reach test at the upright start posture,
+        while each intermediate one is within reach of the posture before it)."""
+        n = self.cfg.reach_steps
+        if n < 2:
+            return None
+        d = self.robot.model.createData()
+        pin.framesForwardKinematics(self.robot.model, d, np.asarray(remove.q))
+        start = d.oMf[self.robot.limb(new.limb).frame_id]
+        goal = pin.SE3(np.asarray(new.rotation), np.asarray(new.position))
+        q = remove.q
+        for k in range(1, n):
+            mid = pin.SE3.Interpolate(start, goal, k / n)
+            mid_c = replace(new, position=mid.translation, rotation=mid.rotation)
+            q = self._ik(_sorted([*remove.contacts, mid_c]), com, q, self.bodies)
+            if q is None:
+                return None
+        return self._ik(contacts, com, q, self.bodies)
+
     def reach_posture(self, remove: RobotState, new: ContactState) -> np.ndarray | None:
         """A collision-free configuration on supports + ``new`` with the remove CoM."""
         contacts = _sorted([*remove.contacts, new])
@@ -348,6 +372,9 @@ class _Sequencer:
             q = self._ik(contacts, com, pre, self.bodies)
             if q is not None:
                 return q
+        q = self._homotopy(remove, new, contacts, com)
+        if q is not None:
+            return q
         for target in (com, None):  # seeds without the bodies, then with the CoM released
             free = self._ik(contacts, target, remove.q, ())
             if free is not None:
