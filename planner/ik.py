@@ -235,6 +235,9 @@ def solve_ik(
     stall_iterations: int = 8,
     soft_targets: Sequence[ContactState] = (),
     soft_weight: float = 0.3,
+    gravity_joints: Sequence[int] = (),
+    gravity_weight: float = 0.01,
+    gravity_tol: float = 0.01,
     raise_on_failure: bool = False,
 ) -> IKResult:
     """Find a configuration putting each contact frame on its target and the CoM on target.
@@ -279,6 +282,16 @@ def solve_ik(
             ``soft_weight`` relative to the contacts and left out of the convergence test:
             used to keep a free limb near where it was instead of letting it drift.
         soft_weight: see ``soft_targets`` [-].
+        gravity_joints: velocity indices (>= 6) of actuated joints whose normalised gravity
+            torque ``g_j(q) / tau_max_j`` is pulled toward zero, a Gauss-Newton task on
+            ``d g / d q`` with weight ``gravity_weight``, left out of the convergence test:
+            the joints of limbs carrying no wrench (a free or reaching arm). With it, the
+            IK iterates on after the other tasks are met while that residual still falls
+            by ``gravity_tol`` (a fraction) per iteration; keep ``trust_region`` small
+            (e.g. 0.05 rad), the task is strongly nonlinear.
+        gravity_weight: weight of the gravity task [-] (small: the contact and CoM tasks
+            must win where they conflict).
+        gravity_tol: see ``gravity_joints`` [-].
         raise_on_failure: raise ``IKNotConverged`` instead of returning ``converged=False``.
 
     Raises:
@@ -310,7 +323,11 @@ def solve_ik(
         [np.tile(per_frame, nc), np.tile(soft_weight * per_frame, len(soft_targets))]
     )
     has_com = target is not None and np.any(w_com > 0)
-    rows = 6 * len(targets) + (3 if has_com else 0)
+    grav = np.asarray(gravity_joints, dtype=int)  # velocity indices
+    n_grav = len(grav)
+    w_tau = 1.0 / np.asarray(robot.tau_max)[grav - 6] if n_grav else np.zeros(0)
+    d_grav = m.createData() if n_grav else None  # keeps d's Jacobians untouched
+    rows = 6 * len(targets) + (3 if has_com else 0) + n_grav
     A = np.zeros((rows, nv))
     b = np.zeros(rows)
     reg = np.full(len(free), damping)
@@ -319,6 +336,7 @@ def solve_ik(
     lb, ub = np.empty(len(free)), np.empty(len(free))
 
     best, since_best, message = np.inf, 0, ""
+    grav_prev = grav_res = np.inf
     pos_err = np.zeros(len(contacts))
     rot_err = np.zeros(len(contacts))
     com_err, clearance, it = 0.0, np.inf, 0
@@ -340,8 +358,15 @@ def solve_ik(
             Jc = pin.jacobianCenterOfMass(m, d, False)
             ec = w_com * (target - d.com[0])
             com_err = float(np.linalg.norm(ec))
-            A[-3:] = w_com[:, None] * Jc
-            b[-3:] = ec
+            r_com = 6 * len(targets)
+            A[r_com : r_com + 3] = w_com[:, None] * Jc
+            b[r_com : r_com + 3] = ec
+        if n_grav:  # normalised gravity torques of the given joints, toward zero
+            dg_dq = pin.computeGeneralizedGravityDerivatives(m, d_grav, q)
+            g_q = pin.computeGeneralizedGravity(m, d_grav, q)
+            A[rows - n_grav :] = w_tau[:, None] * dg_dq[grav]
+            b[rows - n_grav :] = -w_tau * g_q[grav]
+            grav_res = float(np.linalg.norm(b[rows - n_grav :]))
         if check_collisions:
             G, h, active = checker.linear_constraints(
                 d,
@@ -363,11 +388,18 @@ def solve_ik(
             float(np.max(rot_err / rotation_tol, initial=0.0)),
             com_err / com_tol if has_com else 0.0,
         )
-        if score <= 1.0 and clearance >= -clearance_tol:
+        hard_ok = score <= 1.0 and clearance >= -clearance_tol
+        # with the gravity task, iterate on while it still progresses (gravity_tol per step)
+        grav_done = not n_grav or grav_prev - grav_res < gravity_tol * grav_prev
+        grav_prev = grav_res
+        if hard_ok and (grav_done or it == max_iterations):
             converged = True
             message = f"converged in {it} iterations"
             break
-        if score < 0.99 * best:
+        if hard_ok or not grav_done:
+            since_best = 0
+            best = min(best, score)
+        elif score < 0.99 * best:
             best, since_best = score, 0
         else:
             since_best += 1
@@ -378,8 +410,11 @@ def solve_ik(
             message = f"iteration cap {max_iterations} reached"
             break
         # QP on the free coordinates
-        Wa = A[:, free] * np.concatenate([weights, [com_weight] * (rows - len(weights))])[:, None]
-        wb = b * np.concatenate([weights, [com_weight] * (rows - len(weights))])
+        w_rows = np.concatenate(
+            [weights, [com_weight] * (rows - len(weights) - n_grav), [gravity_weight] * n_grav]
+        )
+        Wa = A[:, free] * w_rows[:, None]
+        wb = b * w_rows
         P = Wa.T @ Wa
         P[np.diag_indices_from(P)] += reg
         g = -Wa.T @ wb

@@ -85,6 +85,11 @@ class SequencerConfig:
         start_stance: name of the scene stance to start from.
         reach_steps: the reach IK's homotopy seed moves the limb to the candidate through
             ``reach_steps - 1`` intermediate poses (< 2: off).
+        torque_posture: when the reach posture is not BRLV-feasible, retry it with the IK's
+            gravity-torque task on the zero-wrench limbs (``_torque_ik``), kept through the
+            reach's CoM loop when it lowers the merit.
+        torque_weight, torque_trust_region, torque_iterations: that task's weight [-], the
+            IK's trust region with it [rad or m] and its iteration cap.
     """
 
     optimizer: OptimizerConfig = field(default_factory=lambda: OptimizerConfig(max_iterations=20))
@@ -100,6 +105,10 @@ class SequencerConfig:
     goal_height: float | None = None
     start_stance: str = "start"
     reach_steps: int = 3
+    torque_posture: bool = True
+    torque_weight: float = 0.1
+    torque_trust_region: float = 0.05
+    torque_iterations: int = 80
 
 
 @dataclass(frozen=True)
@@ -338,6 +347,50 @@ class _Sequencer:
             return None
         return np.array(ik.q) if ik.converged else None
 
+    def _torque_ik(self, contacts, com, q, limb: str) -> np.ndarray | None:
+        """The reach IK with a gravity-torque task (:func:`solve_ik` ``gravity_joints``) on
+        every joint whose subtree holds no loaded contact (the reaching ``limb``'s new contact
+        carries no wrench; limbs without contact; the torso when no hand holds), whose torque
+        in the reach state is its gravity torque: the posture pull alone leaves a
+        reaching or free arm at several times its torque limits. Small trust region (the task
+        is strongly nonlinear); if the contact and CoM tasks are not met in the end, an IK
+        without posture pull finishes from there (with it, the posture would walk back)."""
+        m, cfg = self.robot.model, self.cfg
+        # joints with no loaded contact in their subtree: their torque is their gravity torque
+        loaded = {
+            m.frames[self.robot.limb(c.limb).frame_id].parentJoint
+            for c in contacts
+            if c.limb != limb
+        }
+        idx = [
+            m.joints[j].idx_v
+            for j in range(2, m.njoints)
+            if m.joints[j].nv == 1
+            and not self.robot.locked[m.joints[j].idx_v - 6]
+            and not loaded.intersection(m.subtrees[j])
+        ]
+        kw = dict(solver=cfg.optimizer.ik_solver, max_iterations=cfg.torque_iterations)
+        self.ik_calls += 1
+        try:
+            ik = solve_ik(
+                self.robot,
+                contacts,
+                com,
+                q,
+                self.bodies,
+                gravity_joints=idx,
+                gravity_weight=cfg.torque_weight,
+                trust_region=cfg.torque_trust_region,
+                **kw,
+            )
+            if ik.converged:
+                return np.array(ik.q)
+            self.ik_calls += 1
+            ik = solve_ik(self.robot, contacts, com, ik.q, self.bodies, posture_weight=0.0, **kw)
+        except PlannerError:
+            return None
+        return np.array(ik.q) if ik.converged else None
+
     def _homotopy(self, remove: RobotState, new: ContactState, contacts, com):
         """Seed through intermediate targets: the limb's contact frame moved from its pose at
         ``remove.q`` toward ``new`` in ``reach_steps`` IK solves, each warm-started by the
@@ -418,6 +471,15 @@ class _Sequencer:
                 return None
 
         sol = qp(q)
+        torque_ik = False  # the free-limb torque task shaped the posture: keep it on
+        if cfg.torque_posture and (
+            sol is None or not self._reach_state(q, supports, new, sol, limb).feasible
+        ):
+            q2 = self._torque_ik(contacts, np.asarray(remove.com), q, limb)
+            sol2 = None if q2 is None else qp(q2)
+            m0 = np.inf if sol is None else merit(sol.brlv, oc.violation_penalty)
+            if sol2 is not None and merit(sol2.brlv, oc.violation_penalty) < m0:
+                q, sol, torque_ik = q2, sol2, True
         best = None
         for _ in range(cfg.reach_iterations + 1):
             if sol is None:
@@ -434,7 +496,10 @@ class _Sequencer:
             if n < oc.min_step:
                 break
             step = step * min(1.0, oc.max_step / n)
-            q2 = self._ik(contacts, com + step, q, self.bodies)
+            if torque_ik:
+                q2 = self._torque_ik(contacts, com + step, q, limb)
+            else:
+                q2 = self._ik(contacts, com + step, q, self.bodies)
             if q2 is None:
                 break
             sol2 = qp(q2)
