@@ -395,18 +395,19 @@ class CollisionChecker:
         self_margin: float = 0.0,
         gain: float = 1.0,
         with_clearance: bool = False,
-        hold_inside: bool = False,
+        hold_inside: Iterable[str] = (),
     ) -> tuple[np.ndarray, ...]:
         """Linearised constraints ``G dq <= h`` keeping nearby pairs apart.
 
         Each pair closer than ``activation`` [m] gives the row of
         ``distance + d(distance)/dq dq >= margin`` (``self_margin`` for self pairs), written
         ``-d(distance)/dq dq <= gain (distance - margin)``; ``gain`` in (0, 1] lets a step use
-        only part of the remaining distance (a velocity damper). With ``hold_inside``, a pair
+        only part of the remaining distance (a velocity damper). ``hold_inside`` names limbs
+        (in contact) whose distal shapes are pinned by their contact: a pair of such a shape
         already closer than its margin but not penetrating only may not come closer (its
-        margin becomes its distance), and a penetrating pair is pushed back to 0: a posture
-        accepted at a small clearance can then still move where the margin cannot be
-        restored (e.g. a wrist fixed by its grasp 2 mm under the next tread).
+        margin becomes its distance), a penetrating one is pushed back to 0. Pushing it out
+        to the margin would pull the limb off its contact (measured: a wrist fixed by its
+        grasp 2.4 mm under the next tread made every later IK stall at 2 mm contact error).
 
         Returns:
             G: shape (A, nv); h: shape (A,) [m]; with ``with_clearance`` the distances (A,).
@@ -447,8 +448,12 @@ class CollisionChecker:
             grad[is_self] += normal_rows(jb[is_self], p2[is_self], n[is_self])
         G = -grad
         m = np.where(is_self, self_margin, margin)
-        if hold_inside:
-            m = np.minimum(m, np.maximum(dist, 0.0))
+        pinned = np.zeros(len(self.shapes.shapes), dtype=bool)
+        for limb in hold_inside:
+            pinned |= self.shapes.distal[limb]
+        if pinned.any():
+            hold = pinned[a] | (is_self & pinned[np.where(is_self, b, 0)])
+            m = np.where(hold, np.minimum(m, np.maximum(dist, 0.0)), m)
         h = gain * (dist - m)
         return (G, h, dist) if with_clearance else (G, h)
 

@@ -267,11 +267,12 @@ def solve_ik(
         activation: pairs enter the QP when their clearance is below this [m].
         collision_gain: fraction of the clearance one step may use, in (0, 1].
         self_collision: also keep the robot clear of itself.
-        hold_inside_margin: pairs already closer than ``margin`` (but not penetrating) are
-            only kept from coming closer instead of being pushed back out to ``margin``
-            (:meth:`CollisionChecker.linear_constraints`, ``hold_inside``): otherwise a
-            posture accepted a few mm from a body it cannot move away from (a wrist fixed
-            by its grasp under the next tread) makes every later IK from it stall.
+        hold_inside_margin: pairs of the contacts' distal shapes already closer than
+            ``margin`` (but not penetrating) are only kept from coming closer instead of
+            being pushed back out to ``margin`` (:meth:`CollisionChecker.linear_constraints`,
+            ``hold_inside``): those shapes are pinned by their contact, and a posture
+            accepted a few mm from a body (a wrist fixed by its grasp under the next tread)
+            otherwise makes every later IK from it stall.
         touch_distance: a contact's distal spheres are not checked against the bodies
             within this distance [m] of its target point.
         reach_margin: a target farther than ``limb.length + reach_margin`` [m] from the
@@ -310,6 +311,7 @@ def solve_ik(
     d = checker.work_data
     _check_reach(robot, contacts, q, reach_margin, d)
     ignore = _touched_bodies(checker, contacts, touch_distance)
+    pinned = tuple(c.limb for c in contacts) if hold_inside_margin else ()
     check_collisions = bool(checker.bodies) or self_collision
     nv = m.nv
     free = np.concatenate([np.arange(6), 6 + np.flatnonzero(~robot.locked)])
@@ -377,7 +379,7 @@ def solve_ik(
                 self_margin=0.0,
                 gain=collision_gain,
                 with_clearance=True,
-                hold_inside=hold_inside_margin,
+                hold_inside=pinned,
             )
             G = G[:, free]
             clearance = float(active.min()) if len(active) else np.inf

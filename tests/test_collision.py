@@ -105,29 +105,43 @@ def test_linearisation_matches_finite_differences(talos):
         assert fd == pytest.approx(grad @ dq, abs=2e-6 + 0.05 * abs(fd))
 
 
-def test_hold_inside_keeps_close_pairs_from_approaching_only(talos):
-    """hold_inside: rows inside the margin become "no closer" (h = 0), penetrating ones push
-    back to contact (h = gain x distance < 0), rows beyond the margin are unchanged."""
-    knee = Box([0.3, 0.3, 0.1], [0.05, 0.1, 0.5], name="through_knee")
-    bodies = (*_bodies(), knee)
-    checker = CollisionChecker(talos, bodies)
+def test_hold_inside_holds_only_the_pinned_distal_shapes(talos):
+    """hold_inside: rows of the named limbs' distal shapes inside the margin become "no closer"
+    (h = 0), penetrating ones push back to contact (h = gain x distance), every other row is
+    unchanged."""
     m = talos.model
     d = m.createData()
-    q = _perturbed(talos, 3, 0.2)
+    q = np.array(talos.q_reference)
+    pin.framesForwardKinematics(m, d, q)
+    sole = d.oMf[talos.limb("left_foot").frame_id].translation
+    hand = d.oMf[talos.limb("right_hand").frame_id].translation
+    bodies = (
+        Box([0.3, 0.2, 0.1], sole, name="through_left_sole"),
+        Box([0.1, 0.1, 0.1], hand + [0.2, 0.0, 0.0], name="before_right_hand"),
+        Box([0.1, 0.1, 0.1], [0.3, 0.0, 1.0], name="before_chest"),
+    )
+    checker = CollisionChecker(talos, bodies)
     pin.computeJointJacobians(m, d, q)
-    margin, gain = 0.05, 0.8
+    margin, gain, act = 0.3, 0.8, 1.0  # a wide margin puts many pairs inside it
     G0, h0, dist = checker.linear_constraints(
-        d, 0.3, margin, self_collision=False, gain=gain, with_clearance=True
+        d, act, margin, self_collision=False, gain=gain, with_clearance=True
     )
+    limbs = ("right_hand", "left_foot")
     G1, h1 = checker.linear_constraints(
-        d, 0.3, margin, self_collision=False, gain=gain, hold_inside=True
+        d, act, margin, self_collision=False, gain=gain, hold_inside=limbs
     )
-    inside = (dist >= 0) & (dist < margin)
-    assert inside.any() and (dist < 0).any() and (dist >= margin).any()
+    shapes = np.array([p[0] for p in checker.pairs(d, (), act, False)])
+    pinned = np.zeros(len(dist), dtype=bool)
+    for limb in limbs:
+        pinned |= checker.shapes.distal[limb][shapes]
+    inside = pinned & (dist >= 0) & (dist < margin)
+    deep = pinned & (dist < 0)
+    assert inside.any() and deep.any() and (~pinned).any()
     np.testing.assert_array_equal(G0, G1)
     assert np.all(h0[inside] < 0) and np.all(h1[inside] == 0.0)
-    np.testing.assert_allclose(h1[dist < 0], gain * dist[dist < 0])
-    np.testing.assert_array_equal(h1[dist >= margin], h0[dist >= margin])
+    np.testing.assert_allclose(h1[deep], gain * dist[deep])
+    keep = ~pinned | (dist >= margin)
+    np.testing.assert_array_equal(h1[keep], h0[keep])
 
 
 def test_penetration_is_negative_and_self_collision_detected(talos):
