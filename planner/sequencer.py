@@ -97,7 +97,7 @@ class SequencerConfig:
     max_states: int = 300
     max_backtracks: int = 50
     max_time: float = 600.0
-    max_candidates: int = 5
+    max_candidates: int = 10
     reach_iterations: int = 8
     f_cst_scaling: str = "mass"
     approach_distance: float = 0.05

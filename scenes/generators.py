@@ -181,8 +181,8 @@ def step_ladder(
     rail_radius: float = 0.02,
     rail_extension: float = 1.0,
     rail_spacing: float = 0.10,
-    rail_min_height: float = 0.30,
-    balance_hand_height: float = 1.10,
+    rail_min_height: float = 0.35,
+    balance_hand_height: float = 1.15,
     climb_steps: int = 2,
     mu: float = 0.3,
     mu_z: float = 0.1,
@@ -204,6 +204,9 @@ def step_ladder(
     ``step<i>/<side>_hand`` (hands on the tread top ``hand_setback`` behind the front edge),
     ``rail_<side>/<k>`` (grasps every ``rail_spacing`` of height from ``rail_min_height``,
     contact z perpendicular to the rail toward the robot). Hands use only their own side.
+    The default grasp heights (0.35 + 0.1 k) sit between tread levels: grasps at a tread's
+    height (0.30 + 0.1 k put every other one there) leave the hand 1 cm from the tread's end:
+    in every step-ladder run logged, no collision-free reach posture was found for them.
 
     Stances: ``start`` (both feet on the floor) and ``balance`` (paper Figs. 3-4: right foot on
     the first tread, both hands on the rails at the grasp nearest ``balance_hand_height``

@@ -62,7 +62,8 @@ def test_balance_with_g1(tmp_path):
     s = plan.states[0]
     assert plan.robot.name == "g1"
     assert check_state(plan.robot, s.q, s.contacts, s.wrenches, s.tau).ok()
-    assert {c.label for c in s.contacts} == {"step1/right", "rail_right/8", "rail_left/8"}
+    # grasps at 0.35 + 0.1 k m: rail_*/7 (1.05 m) is nearest 85% of G1's shoulder height
+    assert {c.label for c in s.contacts} == {"step1/right", "rail_right/7", "rail_left/7"}
 
 
 def test_plan_command_writes_a_verifiable_plan(tmp_path, capsys):

@@ -170,7 +170,8 @@ def test_timing_window_fast_instantaneous_slow_average():
 def test_fast_swing_is_reported_infeasible():
     """A swing much faster than its window breaks the instantaneous or the contact limits."""
     _, robot, _ = climb_step_key_poses()
-    p = torque_peaks(robot, time_trajectory(robot, paths()[1], 0.8, samples=41))
+    # 0.7 s: the key poses on rail_*/6 at 0.95 m put 0.8 s exactly at the limit (1.0000)
+    p = torque_peaks(robot, time_trajectory(robot, paths()[1], 0.7, samples=41))
     assert not p.feasible and p.instantaneous > 1.0
 
 
