@@ -145,3 +145,38 @@ def test_budget_ends_an_unreachable_goal():
     assert not res.success and res.plan is None
     assert res.reason
     assert res.stats.states_generated <= 7
+
+
+@pytest.fixture(scope="module")
+def climb_run() -> tuple[Scene, PlanResult]:
+    """The default step ladder (0.42 m away) at tau_max = 0.6 x URDF effort (about 6 s).
+
+    At the scene's 0.4 the search stops at the first hand reaches (measured: the free and
+    reaching arms' shoulder roll / elbow at 1.1-1.4 x their limits after the torque IK).
+    """
+    scene = make_scene("step_ladder")
+    robot = load_robot("talos", 0.6)
+    return scene, plan(scene, robot, config=SequencerConfig(max_time=120.0))
+
+
+def test_step_ladder_climbs_two_treads(climb_run):
+    """The goal is reached: CoM 0.4 m up, both feet on treads, both hands on the ladder."""
+    scene, res = climb_run
+    assert res.success, res.reason
+    states = res.plan.states
+    last = states[-1]
+    assert last.phase == "suspend"
+    assert float(last.com[2] - states[0].com[2]) >= scene.goal["height"] - 1e-9
+    kinds = {c.limb: scene.candidate(c.label).kind for c in last.contacts}
+    assert kinds.get("right_foot") == kinds.get("left_foot") == "step"
+    assert {kinds.get("right_hand"), kinds.get("left_hand")} <= {"rail", "step"}
+    assert {r.limb for r in res.stats.transitions} == set(LIMBS)
+
+
+def test_step_ladder_climb_states_pass_the_independent_checks(climb_run):
+    """Every state of the climb: RNEA equilibrium, torques, Eq. 3, contact poses, |BRLV| <= 1
+    (check_state), and the planner's own feasibility flag."""
+    _, res = climb_run
+    for s in res.plan.states:
+        chk = check_state(res.plan.robot, s.q, s.contacts, s.wrenches, s.tau)
+        assert chk.ok() and s.feasible and s.brlv_max <= 1.0 + 1e-6, (s, chk)
