@@ -81,6 +81,9 @@ class SequencerConfig:
         f_cst_scaling: ``"mass"`` or ``"literal"`` (:func:`contact_from_candidate`).
         approach_distance: stand-off of the IK's approach seed along the normal [m].
         ik_max_iterations: iteration cap of the reach IK calls.
+        ik_stall_iterations: the reach IK calls stop after this many iterations without a 1 %
+            improvement (the IK's default 8 stopped a two-hand reach from the floor that
+            converges in 20 iterations).
         goal_height: overrides ``scene.goal["height"]`` [m] when set.
         start_stance: name of the scene stance to start from.
         reach_steps: the reach IK's homotopy seed moves the limb to the candidate through
@@ -102,6 +105,7 @@ class SequencerConfig:
     f_cst_scaling: str = "mass"
     approach_distance: float = 0.05
     ik_max_iterations: int = 200
+    ik_stall_iterations: int = 20
     goal_height: float | None = None
     start_stance: str = "start"
     reach_steps: int = 3
@@ -342,6 +346,7 @@ class _Sequencer:
                 bodies,
                 solver=self.cfg.optimizer.ik_solver,
                 max_iterations=self.cfg.ik_max_iterations,
+                stall_iterations=self.cfg.ik_stall_iterations,
             )
         except PlannerError:
             return None
@@ -475,7 +480,8 @@ class _Sequencer:
         if cfg.torque_posture and (
             sol is None or not self._reach_state(q, supports, new, sol, limb).feasible
         ):
-            q2 = self._torque_ik(contacts, np.asarray(remove.com), q, limb)
+            com_q = pin.centerOfMass(self.robot.model, self.data, q).copy()  # may differ from
+            q2 = self._torque_ik(contacts, com_q, q, limb)  # remove's (IK seed without CoM)
             sol2 = None if q2 is None else qp(q2)
             m0 = np.inf if sol is None else merit(sol.brlv, oc.violation_penalty)
             if sol2 is not None and merit(sol2.brlv, oc.violation_penalty) < m0:
