@@ -2,9 +2,26 @@ format: brlv-scene
 version: 1
 name: car_entry
 seed: null
-params: {step_height: 0.3, sill_distance: 0.45, sill_depth: 0.15, sill_bottom: 0.1, door_width: 1.0, car_floor_height: 0.25,
-  car_floor_depth: 0.8, car_floor_thickness: 0.1, seat_height: 0.65, seat_depth: 0.45, bar_height: 1.4,
-  bar_radius: 0.02, bar_spacing: 0.1, hand_tilt_deg: 45.0, foot_y: 0.1, mu: 0.3, mu_z: 0.1, contact_half_size: 0.05}
+params:
+  step_height: 0.3
+  sill_distance: 0.45
+  sill_depth: 0.15
+  sill_bottom: 0.1
+  door_width: 1.0
+  car_floor_height: 0.25
+  car_floor_depth: 0.8
+  car_floor_thickness: 0.1
+  car_floor_rows: [0.4, 0.75]
+  seat_height: 0.65
+  seat_depth: 0.45
+  bar_height: 1.4
+  bar_radius: 0.02
+  bar_spacing: 0.1
+  hand_tilt_deg: 45.0
+  foot_y: 0.1
+  mu: 0.3
+  mu_z: 0.1
+  contact_half_size: 0.05
 planner: {alpha: 1.4, beta: 1.0, gamma: 1.0, torque_scale: 0.4}
 target_direction: [1.0, 0.0, 0.0]
 goal:
@@ -148,7 +165,7 @@ candidates:
   kind: car_floor
   variant: ''
   limbs: [left_foot]
-  position: [0.705, 0.1, 0.25]
+  position: [0.74, 0.1, 0.25]
   rotation:
   - [1.0, 0.0, 0.0]
   - [0.0, 1.0, 0.0]
@@ -160,7 +177,7 @@ candidates:
   kind: car_floor
   variant: ''
   limbs: [right_foot]
-  position: [0.705, -0.1, 0.25]
+  position: [0.74, -0.1, 0.25]
   rotation:
   - [1.0, 0.0, 0.0]
   - [0.0, 1.0, 0.0]
@@ -172,7 +189,7 @@ candidates:
   kind: car_floor
   variant: ''
   limbs: [left_foot]
-  position: [0.845, 0.1, 0.25]
+  position: [0.8624999999999999, 0.1, 0.25]
   rotation:
   - [1.0, 0.0, 0.0]
   - [0.0, 1.0, 0.0]
@@ -184,7 +201,7 @@ candidates:
   kind: car_floor
   variant: ''
   limbs: [right_foot]
-  position: [0.845, -0.1, 0.25]
+  position: [0.8624999999999999, -0.1, 0.25]
   rotation:
   - [1.0, 0.0, 0.0]
   - [0.0, 1.0, 0.0]

@@ -578,6 +578,7 @@ def car_entry(
     car_floor_height: float = 0.25,
     car_floor_depth: float = 0.80,
     car_floor_thickness: float = 0.10,
+    car_floor_rows: Sequence[float] = (0.4, 0.75),
     seat_height: float = 0.65,
     seat_depth: float = 0.45,
     bar_height: float = 1.4,
@@ -598,7 +599,10 @@ def car_entry(
     ``bar_height`` above the middle of the sill gives the hands a grasp.
 
     Candidates: ``floor/<side>/<k>`` (k = 0 start, 1 at x = 0.15), ``sill/<side>``,
-    ``car_floor/<side>/<k>`` (feet, two rows), ``seat/<side>_hand`` (hands pushing on the seat
+    ``car_floor/<side>/<k>`` (feet, two rows at the fractions ``car_floor_rows`` of the free
+    car floor between the sill and the seat; at 0.3 Talos' heel, 10.5 cm behind the sole
+    centre, met the sill's inner face and no collision-free reach posture was found for the
+    first row), ``seat/<side>_hand`` (hands pushing on the seat
     top), ``bar/<k>/<v>`` (both hands, every ``bar_spacing`` along the bar, normals ``h``
     toward the robot, ``u``/``d`` tilted ``hand_tilt_deg`` up/down).
     Stances: ``start`` (on the floor beside the car, facing it), ``goal`` (both feet on the car
@@ -660,7 +664,7 @@ def car_entry(
             sill,
         )
     free = x_seat - x_in
-    for k, x in enumerate((x_in + 0.3 * free, x_in + 0.7 * free)):
+    for k, x in enumerate(x_in + np.asarray(car_floor_rows, float) * free):
         for side, sgn in _SIDES:
             b.add(
                 f"car_floor/{side}/{k}",

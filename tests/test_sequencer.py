@@ -180,3 +180,28 @@ def test_step_ladder_climb_states_pass_the_independent_checks(climb_run):
     for s in res.plan.states:
         chk = check_state(res.plan.robot, s.q, s.contacts, s.wrenches, s.tau)
         assert chk.ok() and s.feasible and s.brlv_max <= 1.0 + 1e-6, (s, chk)
+
+
+@pytest.fixture(scope="module")
+def car_run() -> tuple[Scene, PlanResult]:
+    """The car entry at tau_max = 1.0 x URDF effort (about 30 s, some 30 backtracks).
+
+    Measured: at the scene's 0.4 backtracking is exhausted at a left-hand reach (best max
+    |BRLV| 1.06), at 0.7 the 50-backtrack budget is spent.
+    """
+    scene = make_scene("car_entry")
+    robot = load_robot("talos", 1.0)
+    return scene, plan(scene, robot, config=SequencerConfig(max_time=120.0))
+
+
+def test_car_entry_puts_both_feet_on_the_car_floor(car_run):
+    """The goal is reached through the sill, and every state passes check_state."""
+    scene, res = car_run
+    assert res.success, res.reason
+    states = res.plan.states
+    feet = [states[-1].contact(f) for f in ("right_foot", "left_foot")]
+    assert all(c is not None and scene.candidate(c.label).kind == "car_floor" for c in feet)
+    assert "sill" in {r.kind for r in res.stats.transitions}
+    for s in states:
+        chk = check_state(res.plan.robot, s.q, s.contacts, s.wrenches, s.tau)
+        assert chk.ok() and s.feasible, (s, chk)
