@@ -338,7 +338,7 @@ def vertical_ladder(
     rail_radius: float = 0.025,
     rail_extension: float = 1.0,
     foot_y: float = 0.10,
-    hand_y: float = 0.18,
+    hand_y: float = 0.15,
     foot_tilt_deg: float = 15.0,
     hand_tilt_deg: float = 45.0,
     climb_steps: int = 5,
@@ -356,7 +356,9 @@ def vertical_ladder(
     ``rung<k>/<side>/<v>`` at y = +-foot_y (paper Fig. 9): ``a`` normal vertical, ``b`` tilted
     ``foot_tilt_deg`` toward the robot (-x), ``c`` tilted the same away from it; per rung and
     hand three grasps ``rung<k>/<side>_hand/<v>`` at y = +-hand_y with the normal ``h``
-    horizontal toward the robot, ``u``/``d`` tilted ``hand_tilt_deg`` up/down.
+    horizontal toward the robot, ``u``/``d`` tilted ``hand_tilt_deg`` up/down. The default
+    hand_y 0.15 m keeps Talos' gripper off the rails: at 0.18 m (4.5 cm from a rail) the IK
+    stalled with the gripper against the rail for every ``h`` and ``u`` grasp tried.
 
     Stances: ``start`` (on the floor in front of the ladder) and ``balance`` (right foot on
     ``rung1/right/b``, hands on the rung nearest ``balance_hand_height`` above it, grasp ``h``).
