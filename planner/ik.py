@@ -229,11 +229,15 @@ def solve_ik(
     activation: float = 0.05,
     collision_gain: float = 0.8,
     self_collision: bool = True,
+    hold_inside_margin: bool = True,
     touch_distance: float = 0.01,
     reach_margin: float | None = None,
     stall_iterations: int = 8,
     soft_targets: Sequence[ContactState] = (),
     soft_weight: float = 0.3,
+    gravity_joints: Sequence[int] = (),
+    gravity_weight: float = 0.01,
+    gravity_tol: float = 0.01,
     raise_on_failure: bool = False,
 ) -> IKResult:
     """Find a configuration putting each contact frame on its target and the CoM on target.
@@ -263,6 +267,12 @@ def solve_ik(
         activation: pairs enter the QP when their clearance is below this [m].
         collision_gain: fraction of the clearance one step may use, in (0, 1].
         self_collision: also keep the robot clear of itself.
+        hold_inside_margin: pairs of the contacts' distal shapes already closer than
+            ``margin`` (but not penetrating) are only kept from coming closer instead of
+            being pushed back out to ``margin`` (:meth:`CollisionChecker.linear_constraints`,
+            ``hold_inside``): those shapes are pinned by their contact, and a posture
+            accepted a few mm from a body (a wrist fixed by its grasp under the next tread)
+            otherwise makes every later IK from it stall.
         touch_distance: a contact's distal spheres are not checked against the bodies
             within this distance [m] of its target point.
         reach_margin: a target farther than ``limb.length + reach_margin`` [m] from the
@@ -273,6 +283,16 @@ def solve_ik(
             ``soft_weight`` relative to the contacts and left out of the convergence test:
             used to keep a free limb near where it was instead of letting it drift.
         soft_weight: see ``soft_targets`` [-].
+        gravity_joints: velocity indices (>= 6) of actuated joints whose normalised gravity
+            torque ``g_j(q) / tau_max_j`` is pulled toward zero, a Gauss-Newton task on
+            ``d g / d q`` with weight ``gravity_weight``, left out of the convergence test:
+            the joints of limbs carrying no wrench (a free or reaching arm). With it, the
+            IK iterates on after the other tasks are met while that residual still falls
+            by ``gravity_tol`` (a fraction) per iteration; keep ``trust_region`` small
+            (e.g. 0.05 rad), the task is strongly nonlinear.
+        gravity_weight: weight of the gravity task [-] (small: the contact and CoM tasks
+            must win where they conflict).
+        gravity_tol: see ``gravity_joints`` [-].
         raise_on_failure: raise ``IKNotConverged`` instead of returning ``converged=False``.
 
     Raises:
@@ -291,6 +311,7 @@ def solve_ik(
     d = checker.work_data
     _check_reach(robot, contacts, q, reach_margin, d)
     ignore = _touched_bodies(checker, contacts, touch_distance)
+    pinned = tuple(c.limb for c in contacts) if hold_inside_margin else ()
     check_collisions = bool(checker.bodies) or self_collision
     nv = m.nv
     free = np.concatenate([np.arange(6), 6 + np.flatnonzero(~robot.locked)])
@@ -304,7 +325,11 @@ def solve_ik(
         [np.tile(per_frame, nc), np.tile(soft_weight * per_frame, len(soft_targets))]
     )
     has_com = target is not None and np.any(w_com > 0)
-    rows = 6 * len(targets) + (3 if has_com else 0)
+    grav = np.asarray(gravity_joints, dtype=int)  # velocity indices
+    n_grav = len(grav)
+    w_tau = 1.0 / np.asarray(robot.tau_max)[grav - 6] if n_grav else np.zeros(0)
+    d_grav = m.createData() if n_grav else None  # keeps d's Jacobians untouched
+    rows = 6 * len(targets) + (3 if has_com else 0) + n_grav
     A = np.zeros((rows, nv))
     b = np.zeros(rows)
     reg = np.full(len(free), damping)
@@ -313,6 +338,7 @@ def solve_ik(
     lb, ub = np.empty(len(free)), np.empty(len(free))
 
     best, since_best, message = np.inf, 0, ""
+    grav_prev = grav_res = np.inf
     pos_err = np.zeros(len(contacts))
     rot_err = np.zeros(len(contacts))
     com_err, clearance, it = 0.0, np.inf, 0
@@ -334,11 +360,26 @@ def solve_ik(
             Jc = pin.jacobianCenterOfMass(m, d, False)
             ec = w_com * (target - d.com[0])
             com_err = float(np.linalg.norm(ec))
-            A[-3:] = w_com[:, None] * Jc
-            b[-3:] = ec
+            r_com = 6 * len(targets)
+            A[r_com : r_com + 3] = w_com[:, None] * Jc
+            b[r_com : r_com + 3] = ec
+        if n_grav:  # normalised gravity torques of the given joints, toward zero
+            dg_dq = pin.computeGeneralizedGravityDerivatives(m, d_grav, q)
+            g_q = pin.computeGeneralizedGravity(m, d_grav, q)
+            A[rows - n_grav :] = w_tau[:, None] * dg_dq[grav]
+            b[rows - n_grav :] = -w_tau * g_q[grav]
+            grav_res = float(np.linalg.norm(b[rows - n_grav :]))
         if check_collisions:
             G, h, active = checker.linear_constraints(
-                d, activation, margin, ignore, self_collision, 0.0, collision_gain, True
+                d,
+                activation,
+                margin,
+                ignore,
+                self_collision,
+                self_margin=0.0,
+                gain=collision_gain,
+                with_clearance=True,
+                hold_inside=pinned,
             )
             G = G[:, free]
             clearance = float(active.min()) if len(active) else np.inf
@@ -349,11 +390,18 @@ def solve_ik(
             float(np.max(rot_err / rotation_tol, initial=0.0)),
             com_err / com_tol if has_com else 0.0,
         )
-        if score <= 1.0 and clearance >= -clearance_tol:
+        hard_ok = score <= 1.0 and clearance >= -clearance_tol
+        # with the gravity task, iterate on while it still progresses (gravity_tol per step)
+        grav_done = not n_grav or grav_prev - grav_res < gravity_tol * grav_prev
+        grav_prev = grav_res
+        if hard_ok and (grav_done or it == max_iterations):
             converged = True
             message = f"converged in {it} iterations"
             break
-        if score < 0.99 * best:
+        if hard_ok or not grav_done:
+            since_best = 0
+            best = min(best, score)
+        elif score < 0.99 * best:
             best, since_best = score, 0
         else:
             since_best += 1
@@ -364,8 +412,11 @@ def solve_ik(
             message = f"iteration cap {max_iterations} reached"
             break
         # QP on the free coordinates
-        Wa = A[:, free] * np.concatenate([weights, [com_weight] * (rows - len(weights))])[:, None]
-        wb = b * np.concatenate([weights, [com_weight] * (rows - len(weights))])
+        w_rows = np.concatenate(
+            [weights, [com_weight] * (rows - len(weights) - n_grav), [gravity_weight] * n_grav]
+        )
+        Wa = A[:, free] * w_rows[:, None]
+        wb = b * w_rows
         P = Wa.T @ Wa
         P[np.diag_indices_from(P)] += reg
         g = -Wa.T @ wb

@@ -81,8 +81,18 @@ class SequencerConfig:
         f_cst_scaling: ``"mass"`` or ``"literal"`` (:func:`contact_from_candidate`).
         approach_distance: stand-off of the IK's approach seed along the normal [m].
         ik_max_iterations: iteration cap of the reach IK calls.
+        ik_stall_iterations: the reach IK calls stop after this many iterations without a 1 %
+            improvement (the IK's default 8 stopped a two-hand reach from the floor that
+            converges in 20 iterations).
         goal_height: overrides ``scene.goal["height"]`` [m] when set.
         start_stance: name of the scene stance to start from.
+        reach_steps: the reach IK's homotopy seed moves the limb to the candidate through
+            ``reach_steps - 1`` intermediate poses (< 2: off).
+        torque_posture: when the reach posture is not BRLV-feasible, retry it with the IK's
+            gravity-torque task on the zero-wrench limbs (``_torque_ik``), kept through the
+            reach's CoM loop when it lowers the merit.
+        torque_weight, torque_trust_region, torque_iterations: that task's weight [-], the
+            IK's trust region with it [rad or m] and its iteration cap.
     """
 
     optimizer: OptimizerConfig = field(default_factory=lambda: OptimizerConfig(max_iterations=20))
@@ -90,13 +100,19 @@ class SequencerConfig:
     max_states: int = 300
     max_backtracks: int = 50
     max_time: float = 600.0
-    max_candidates: int = 5
+    max_candidates: int = 10
     reach_iterations: int = 8
     f_cst_scaling: str = "mass"
     approach_distance: float = 0.05
     ik_max_iterations: int = 200
+    ik_stall_iterations: int = 20
     goal_height: float | None = None
     start_stance: str = "start"
+    reach_steps: int = 3
+    torque_posture: bool = True
+    torque_weight: float = 0.1
+    torque_trust_region: float = 0.05
+    torque_iterations: int = 80
 
 
 def sequencer_config_from_dict(data: dict) -> SequencerConfig:
@@ -362,10 +378,76 @@ class _Sequencer:
                 bodies,
                 solver=self.cfg.optimizer.ik_solver,
                 max_iterations=self.cfg.ik_max_iterations,
+                stall_iterations=self.cfg.ik_stall_iterations,
             )
         except PlannerError:
             return None
         return np.array(ik.q) if ik.converged else None
+
+    def _torque_ik(self, contacts, com, q, limb: str) -> np.ndarray | None:
+        """The reach IK with a gravity-torque task (:func:`solve_ik` ``gravity_joints``) on
+        every joint whose subtree holds no loaded contact (the reaching ``limb``'s new contact
+        carries no wrench; limbs without contact; the torso when no hand holds), whose torque
+        in the reach state is its gravity torque: the posture pull alone leaves a
+        reaching or free arm at several times its torque limits. Small trust region (the task
+        is strongly nonlinear); if the contact and CoM tasks are not met in the end, an IK
+        without posture pull finishes from there (with it, the posture would walk back)."""
+        m, cfg = self.robot.model, self.cfg
+        # joints with no loaded contact in their subtree: their torque is their gravity torque
+        loaded = {
+            m.frames[self.robot.limb(c.limb).frame_id].parentJoint
+            for c in contacts
+            if c.limb != limb
+        }
+        idx = [
+            m.joints[j].idx_v
+            for j in range(2, m.njoints)
+            if m.joints[j].nv == 1
+            and not self.robot.locked[m.joints[j].idx_v - 6]
+            and not loaded.intersection(m.subtrees[j])
+        ]
+        kw = dict(solver=cfg.optimizer.ik_solver, max_iterations=cfg.torque_iterations)
+        self.ik_calls += 1
+        try:
+            ik = solve_ik(
+                self.robot,
+                contacts,
+                com,
+                q,
+                self.bodies,
+                gravity_joints=idx,
+                gravity_weight=cfg.torque_weight,
+                trust_region=cfg.torque_trust_region,
+                **kw,
+            )
+            if ik.converged:
+                return np.array(ik.q)
+            self.ik_calls += 1
+            ik = solve_ik(self.robot, contacts, com, ik.q, self.bodies, posture_weight=0.0, **kw)
+        except PlannerError:
+            return None
+        return np.array(ik.q) if ik.converged else None
+
+    def _homotopy(self, remove: RobotState, new: ContactState, contacts, com):
+        """Seed through intermediate targets: the limb's contact frame moved from its pose at
+        ``remove.q`` toward ``new`` in ``reach_steps`` IK solves, each warm-started by the
+        previous one (a far target fails the IK's reach test at the upright start posture,
+        while each intermediate one is within reach of the posture before it)."""
+        n = self.cfg.reach_steps
+        if n < 2:
+            return None
+        d = self.robot.model.createData()
+        pin.framesForwardKinematics(self.robot.model, d, np.asarray(remove.q))
+        start = d.oMf[self.robot.limb(new.limb).frame_id]
+        goal = pin.SE3(np.asarray(new.rotation), np.asarray(new.position))
+        q = remove.q
+        for k in range(1, n):
+            mid = pin.SE3.Interpolate(start, goal, k / n)
+            mid_c = replace(new, position=mid.translation, rotation=mid.rotation)
+            q = self._ik(_sorted([*remove.contacts, mid_c]), com, q, self.bodies)
+            if q is None:
+                return None
+        return self._ik(contacts, com, q, self.bodies)
 
     def reach_posture(self, remove: RobotState, new: ContactState) -> np.ndarray | None:
         """A collision-free configuration on supports + ``new`` with the remove CoM."""
@@ -380,6 +462,9 @@ class _Sequencer:
             q = self._ik(contacts, com, pre, self.bodies)
             if q is not None:
                 return q
+        q = self._homotopy(remove, new, contacts, com)
+        if q is not None:
+            return q
         for target in (com, None):  # seeds without the bodies, then with the CoM released
             free = self._ik(contacts, target, remove.q, ())
             if free is not None:
@@ -423,6 +508,16 @@ class _Sequencer:
                 return None
 
         sol = qp(q)
+        torque_ik = False  # the free-limb torque task shaped the posture: keep it on
+        if cfg.torque_posture and (
+            sol is None or not self._reach_state(q, supports, new, sol, limb).feasible
+        ):
+            com_q = pin.centerOfMass(self.robot.model, self.data, q).copy()  # may differ from
+            q2 = self._torque_ik(contacts, com_q, q, limb)  # remove's (IK seed without CoM)
+            sol2 = None if q2 is None else qp(q2)
+            m0 = np.inf if sol is None else merit(sol.brlv, oc.violation_penalty)
+            if sol2 is not None and merit(sol2.brlv, oc.violation_penalty) < m0:
+                q, sol, torque_ik = q2, sol2, True
         best = None
         for _ in range(cfg.reach_iterations + 1):
             if sol is None:
@@ -439,7 +534,10 @@ class _Sequencer:
             if n < oc.min_step:
                 break
             step = step * min(1.0, oc.max_step / n)
-            q2 = self._ik(contacts, com + step, q, self.bodies)
+            if torque_ik:
+                q2 = self._torque_ik(contacts, com + step, q, limb)
+            else:
+                q2 = self._ik(contacts, com + step, q, self.bodies)
             if q2 is None:
                 break
             sol2 = qp(q2)

@@ -181,8 +181,8 @@ def step_ladder(
     rail_radius: float = 0.02,
     rail_extension: float = 1.0,
     rail_spacing: float = 0.10,
-    rail_min_height: float = 0.30,
-    balance_hand_height: float = 1.10,
+    rail_min_height: float = 0.35,
+    balance_hand_height: float = 1.15,
     climb_steps: int = 2,
     mu: float = 0.3,
     mu_z: float = 0.1,
@@ -204,6 +204,9 @@ def step_ladder(
     ``step<i>/<side>_hand`` (hands on the tread top ``hand_setback`` behind the front edge),
     ``rail_<side>/<k>`` (grasps every ``rail_spacing`` of height from ``rail_min_height``,
     contact z perpendicular to the rail toward the robot). Hands use only their own side.
+    The default grasp heights (0.35 + 0.1 k) sit between tread levels: grasps at a tread's
+    height (0.30 + 0.1 k put every other one there) leave the hand 1 cm from the tread's end:
+    in every step-ladder run logged, no collision-free reach posture was found for them.
 
     Stances: ``start`` (both feet on the floor) and ``balance`` (paper Figs. 3-4: right foot on
     the first tread, both hands on the rails at the grasp nearest ``balance_hand_height``
@@ -335,7 +338,7 @@ def vertical_ladder(
     rail_radius: float = 0.025,
     rail_extension: float = 1.0,
     foot_y: float = 0.10,
-    hand_y: float = 0.18,
+    hand_y: float = 0.15,
     foot_tilt_deg: float = 15.0,
     hand_tilt_deg: float = 45.0,
     climb_steps: int = 5,
@@ -353,7 +356,9 @@ def vertical_ladder(
     ``rung<k>/<side>/<v>`` at y = +-foot_y (paper Fig. 9): ``a`` normal vertical, ``b`` tilted
     ``foot_tilt_deg`` toward the robot (-x), ``c`` tilted the same away from it; per rung and
     hand three grasps ``rung<k>/<side>_hand/<v>`` at y = +-hand_y with the normal ``h``
-    horizontal toward the robot, ``u``/``d`` tilted ``hand_tilt_deg`` up/down.
+    horizontal toward the robot, ``u``/``d`` tilted ``hand_tilt_deg`` up/down. The default
+    hand_y 0.15 m keeps Talos' gripper off the rails: at 0.18 m (4.5 cm from a rail) the IK
+    stalled with the gripper against the rail for every ``h`` and ``u`` grasp tried.
 
     Stances: ``start`` (on the floor in front of the ladder) and ``balance`` (right foot on
     ``rung1/right/b``, hands on the rung nearest ``balance_hand_height`` above it, grasp ``h``).
@@ -575,6 +580,7 @@ def car_entry(
     car_floor_height: float = 0.25,
     car_floor_depth: float = 0.80,
     car_floor_thickness: float = 0.10,
+    car_floor_rows: Sequence[float] = (0.4, 0.75),
     seat_height: float = 0.65,
     seat_depth: float = 0.45,
     bar_height: float = 1.4,
@@ -595,7 +601,10 @@ def car_entry(
     ``bar_height`` above the middle of the sill gives the hands a grasp.
 
     Candidates: ``floor/<side>/<k>`` (k = 0 start, 1 at x = 0.15), ``sill/<side>``,
-    ``car_floor/<side>/<k>`` (feet, two rows), ``seat/<side>_hand`` (hands pushing on the seat
+    ``car_floor/<side>/<k>`` (feet, two rows at the fractions ``car_floor_rows`` of the free
+    car floor between the sill and the seat; at 0.3 Talos' heel, 10.5 cm behind the sole
+    centre, met the sill's inner face and no collision-free reach posture was found for the
+    first row), ``seat/<side>_hand`` (hands pushing on the seat
     top), ``bar/<k>/<v>`` (both hands, every ``bar_spacing`` along the bar, normals ``h``
     toward the robot, ``u``/``d`` tilted ``hand_tilt_deg`` up/down).
     Stances: ``start`` (on the floor beside the car, facing it), ``goal`` (both feet on the car
@@ -657,7 +666,7 @@ def car_entry(
             sill,
         )
     free = x_seat - x_in
-    for k, x in enumerate((x_in + 0.3 * free, x_in + 0.7 * free)):
+    for k, x in enumerate(x_in + np.asarray(car_floor_rows, float) * free):
         for side, sgn in _SIDES:
             b.add(
                 f"car_floor/{side}/{k}",
