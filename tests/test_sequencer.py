@@ -8,6 +8,7 @@ import time
 import numpy as np
 import pytest
 
+from planner.ik import _touched_bodies, collision_checker
 from planner.plan_io import load_plan, save_plan
 from planner.robot import LIMBS, load_robot
 from planner.sequencer import PlanResult, SequencerConfig, plan
@@ -175,11 +176,17 @@ def test_step_ladder_climbs_two_treads(climb_run):
 
 def test_step_ladder_climb_states_pass_the_independent_checks(climb_run):
     """Every state of the climb: RNEA equilibrium, torques, Eq. 3, contact poses, |BRLV| <= 1
-    (check_state), and the planner's own feasibility flag."""
-    _, res = climb_run
+    (check_state), the planner's own feasibility flag, and no penetration beyond the IK's
+    1 mm tolerance (scene bodies and self; a contact's distal links against its surface
+    excepted)."""
+    scene, res = climb_run
+    robot = res.plan.robot
+    checker = collision_checker(robot, tuple(scene.bodies))
     for s in res.plan.states:
-        chk = check_state(res.plan.robot, s.q, s.contacts, s.wrenches, s.tau)
+        chk = check_state(robot, s.q, s.contacts, s.wrenches, s.tau)
         assert chk.ok() and s.feasible and s.brlv_max <= 1.0 + 1e-6, (s, chk)
+        ignore = _touched_bodies(checker, s.contacts, 0.01)
+        assert checker.min_clearance(s.q, ignore).value >= -1.5e-3, s
 
 
 @pytest.fixture(scope="module")
@@ -195,13 +202,17 @@ def car_run() -> tuple[Scene, PlanResult]:
 
 
 def test_car_entry_puts_both_feet_on_the_car_floor(car_run):
-    """The goal is reached through the sill, and every state passes check_state."""
+    """The goal is reached through the sill; every state passes check_state and keeps clear
+    of the car and of itself (IK tolerance 1 mm)."""
     scene, res = car_run
     assert res.success, res.reason
     states = res.plan.states
     feet = [states[-1].contact(f) for f in ("right_foot", "left_foot")]
     assert all(c is not None and scene.candidate(c.label).kind == "car_floor" for c in feet)
     assert "sill" in {r.kind for r in res.stats.transitions}
+    checker = collision_checker(res.plan.robot, tuple(scene.bodies))
     for s in states:
         chk = check_state(res.plan.robot, s.q, s.contacts, s.wrenches, s.tau)
         assert chk.ok() and s.feasible, (s, chk)
+        ignore = _touched_bodies(checker, s.contacts, 0.01)
+        assert checker.min_clearance(s.q, ignore).value >= -1.5e-3, s
