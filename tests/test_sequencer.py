@@ -152,8 +152,10 @@ def test_budget_ends_an_unreachable_goal():
 def climb_run() -> tuple[Scene, PlanResult]:
     """The default step ladder (0.42 m away) at tau_max = 0.6 x URDF effort (about 6 s).
 
-    At the scene's 0.4 the search stops at the first hand reaches (measured: the free and
-    reaching arms' shoulder roll / elbow at 1.1-1.4 x their limits after the torque IK).
+    Measured at the scene's 0.4: from the floor only the low rails (0.75 m) are within the
+    reaching arm's torque limits (rails at 0.95-1.35 m: shoulder roll / elbow at 1.2-1.7 x
+    after the torque IK); after the right hand's rail_right/4 every left-hand candidate
+    above the free hand is at 1.36-1.80 x or has no posture, so the search stops there.
     """
     scene = make_scene("step_ladder")
     robot = load_robot("talos", 0.6)
