@@ -33,6 +33,17 @@ The horizontal CoM moves on the straight line between the key poses' CoMs, linea
 ``phase(s) = 10 s^3 - 15 s^4 + 6 s^5``: velocities and accelerations of the swing frame, of the
 CoM and of every joint are exactly zero at both ends, and the start and end poses are kept.
 
+Remove transitions. A released contact (in the start state, not in the end state) carries its
+load down to zero while the CoM moves over the remaining supports. When the end key pose has
+its limb off the contact (the sequencer's remove poses do: a foot lifted 5 cm, or 38 cm and
+forward on the step ladder, where the base rises 19 cm and the contact ends up 1.04 m from
+the hip), holding it there to the end asks the IK for a contact beyond the limb's reach.
+Such a limb is therefore held only until ``release`` (``sigma`` = 0.5): its wrench bound is
+``1 - sigma / release``, the CoM reaches the end key pose's (horizontally) at ``release``,
+and then the limb leaves along its contact normal to its end pose (cubic Hermite in a
+smoothstep of the remaining ``sigma``, zero speed at both ends). A limb whose end pose is its
+contact's (the hands') is held, with its load decreasing as ``1 - sigma``, to the end.
+
 Whole-body motion. :func:`connect` solves the IK (:func:`planner.ik.solve_ik`, collision-free)
 at ``samples`` values of ``sigma``: the support contacts fixed, the swing frame on its path and
 the CoM horizontally on its line, warm-started sample to sample. A forward pass from the start
@@ -418,12 +429,22 @@ class MotionPath:
         return v, a
 
     def wrench_bounds(self, sigma: float) -> np.ndarray:
-        """Bound on each contact's normalised wrench at ``sigma``, shape (k,) in [0, 1]."""
+        """Bound on each contact's normalised wrench at ``sigma``, shape (k,) in [0, 1].
+
+        A loaded contact goes up as ``sigma``; a released one down as ``1 - sigma /
+        release`` (zero from ``release`` on, where its limb lifts off).
+        """
         a = np.array(self.load_start, dtype=float)
         b = np.array(self.load_end, dtype=float)
-        return (1.0 - sigma) * a + sigma * b
+        down = float(np.clip(1.0 - sigma / self.release, 0.0, 1.0))
+        return a * b + a * (1.0 - b) * down + (1.0 - a) * b * sigma
 
     _model: object = field(default=None, repr=False, compare=False)
+    #: Path parameter at which released contacts carry no load and their limbs lift off
+    #: (1: held to the end, the end key pose keeps the limb on its contact).
+    release: float = 1.0
+    #: The released limbs that lift off their contact at ``release`` (module docstring).
+    lifted: tuple[str, ...] = ()
 
 
 def connect(
@@ -436,6 +457,8 @@ def connect(
     approach_distance: float = 0.05,
     margin: float = 0.03,
     ik_iterations: int = 60,
+    release: float = 0.5,
+    lift_tol: float = 1e-3,
 ) -> MotionPath:
     """Whole-body path from key pose ``start`` to key pose ``end`` (module docstring).
 
@@ -447,6 +470,10 @@ def connect(
         approach_distance: stand-off [m] of the swing limb's approach point (5 cm).
         margin: clearance [m] kept by the swing path's via points.
         ik_iterations: IK iteration cap per sample.
+        release: path parameter in (0, 1) at which a released contact whose limb is off its
+            contact in the end key pose carries no load any more and the limb lifts off.
+        lift_tol: distance [m] of the released limb's end pose from its contact above which
+            it lifts off (below, the contact is held to the end, as a hand's remove).
 
     Raises:
         InvalidInput: the two states move more than one limb, or ``samples < 3``.
@@ -482,13 +509,38 @@ def connect(
     m = robot.model
     c0, c1 = np.array(start.com), np.array(end.com)
     sig = np.linspace(0.0, 1.0, samples)
+    lifts = {}  # released limb -> (contact, end position, end rotation)
+    d_end = m.createData()
+    pin.framesForwardKinematics(m, d_end, np.asarray(end.q))
+    for ct, was, now in zip(contacts, load_start, load_end, strict=True):
+        if was and not now and end.contact(ct.limb) is None:
+            oMe = d_end.oMf[robot.limb(ct.limb).frame_id]
+            if np.linalg.norm(oMe.translation - ct.position) > lift_tol:
+                lifts[ct.limb] = (ct, oMe.translation.copy(), oMe.rotation.copy())
+    if lifts and not 0.0 < release < 1.0:
+        raise InvalidInput("release", release, "must lie in (0, 1)")
+    rel = release if lifts else 1.0
+
+    def lifted(ct, p1, R1, x):
+        """The released limb's contact frame after lift-off: it leaves along the contact
+        normal (cubic Hermite, zero speed at both ends) to its end key pose."""
+        u = float(_smoothstep((x - rel) / (1.0 - rel)))
+        L = float(np.linalg.norm(p1 - ct.position))
+        h00, h10, h01 = 2 * u**3 - 3 * u**2 + 1, u**3 - 2 * u**2 + u, -2 * u**3 + 3 * u**2
+        pos = h00 * ct.position + h10 * L * ct.normal + h01 * p1
+        R = ct.rotation @ pin.exp3(u * pin.log3(ct.rotation.T @ R1))
+        return ContactState(ct.limb, pos, R, ct.limits)
 
     def tasks(x):
-        cs = list(contacts)
+        cs = [
+            lifted(ct, *lifts[ct.limb][1:], x) if ct.limb in lifts and x > rel else ct
+            for ct in contacts
+        ]
         if swing is not None:
             lim = end.contact(swing.limb).limits
             cs.append(ContactState(swing.limb, swing.position(x), swing.rotation(x), lim))
-        return cs, c0 + (c1 - c0) * x
+        # with a lift-off, the CoM is over the remaining supports before the limb leaves
+        return cs, c0 + (c1 - c0) * min(x / rel, 1.0)
 
     def solve(x, q_init):
         cs, com = tasks(x)
@@ -537,6 +589,8 @@ def connect(
         build_time=time.perf_counter() - t0,
         _spline=sp,
         _model=m,
+        release=rel,
+        lifted=tuple(lifts),
     )
 
 
@@ -645,6 +699,9 @@ class Trajectory:
         swing_limb: limb moved, or ``None``.
         swing_target: the contact the swing limb lands on, or ``None``.
         start: the start key pose; end: the end key pose.
+        wrench_bounds: per sample, the bound on each contact's normalised wrench, shape
+            (N, k) in [0, 1] (:meth:`MotionPath.wrench_bounds`; 0: the contact carries no
+            load, e.g. a released limb after lift-off); ``None``: all contacts loaded.
     """
 
     duration: float
@@ -662,6 +719,7 @@ class Trajectory:
     swing_target: ContactState | None
     start: RobotState
     end: RobotState
+    wrench_bounds: np.ndarray | None = None
 
     @property
     def dt(self) -> float:
@@ -717,6 +775,7 @@ def time_trajectory(
     bmax = np.full(n, np.nan)
     wf = np.zeros(n, dtype=bool)
     cf = np.zeros(n, dtype=bool)
+    U = np.array([path.wrench_bounds(x) for x in sig]).reshape(n, k)
     for i in range(n):
         Q[i] = path.q(sig[i])
         dv, dd = path.derivatives(sig[i])
@@ -725,14 +784,14 @@ def time_trajectory(
         try:
             sol = dynamic_wrenches(
                 fast, Q[i], V[i], A[i], path.contacts, solver,
-                wrench_bounds=path.wrench_bounds(sig[i]), data=data,
+                wrench_bounds=U[i], data=data,
             )  # fmt: skip
         except InfeasibleStance:
             continue
         tau[i], W[i], bmax[i] = sol.tau, sol.wrenches, sol.brlv_max
         wf[i], cf[i] = sol.feasible, True
     end = path.end
-    for a in (times, Q, V, A, tau, W, bmax, wf, cf):
+    for a in (times, Q, V, A, tau, W, bmax, wf, cf, U):
         a.setflags(write=False)
     return Trajectory(
         duration=float(duration),
@@ -750,6 +809,7 @@ def time_trajectory(
         swing_target=None if path.swing is None else end.contact(path.swing.limb),
         start=path.start,
         end=end,
+        wrench_bounds=U,
     )
 
 

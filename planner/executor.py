@@ -67,7 +67,9 @@ Measurements, at every ``record_every`` steps: applied joint torques [N m]; cont
 in the planned contact frames [N, N m] (feet: sum of ``p.getContactPoints`` normal and lateral
 forces with their moments about the contact point; hands: ``p.getConstraintState`` forces,
 world axes, as the force on the robot); slip of each contact (distance [m] of its contact
-frame from the planned position); base position and tilt; the measured BRLV
+frame from the planned position; a released contact whose load ends before the motion does,
+see :func:`planner.connector.connect`, is free from then on: ``nan``, and a hand's constraint
+is removed); base position and tilt; the measured BRLV
 (:func:`planner.brlv.compute_brlv` of the applied torques and measured wrenches). A fall is a
 base drop of more than ``fall_height`` below the planned base height or a tilt of more than
 ``fall_tilt`` from the planned base orientation; the run stops there.
@@ -157,7 +159,7 @@ class ExecutionReport:
         tau: applied torques [N m], (N, nu).
         wrenches: measured contact wrenches [N, N m], (N, k, 6), planned contact frames
             (``contact_limbs`` order).
-        slip: slip [m] per contact, (N, k).
+        slip: slip [m] per contact, (N, k) (``nan`` once a released contact is free).
         base_position: base position [m], world, (N, 3).
         base_tilt: base tilt [rad] from the planned orientation, (N,).
         brlv_max: measured ``max |BRLV|`` [-], (N,).
@@ -508,6 +510,14 @@ class Executor:
         camera = cfg.camera
         fall, lost, reason = False, [], ""
         limbs = [ct.limb for ct in contacts]
+        # a released contact whose load ends before the motion does (its limb lifts off, see
+        # planner.connector.connect) is free from then on: its slip no longer counts
+        free_from = np.full(len(contacts), np.inf)
+        if traj.wrench_bounds is not None:
+            for k in range(len(contacts)):
+                zero = np.flatnonzero(np.asarray(traj.wrench_bounds)[:, k] <= 0.0)
+                if len(zero) and zero[0] < len(traj.times) - 1:
+                    free_from[k] = traj.times[zero[0]]
         data_q = traj.q
         qa_ref_all = data_q[:, self._qidx]
         dqa_ref_all = traj.dq[:, 6:]
@@ -556,10 +566,16 @@ class Executor:
             R_base_ref = pin.Quaternion(data_q[i0 if a < 0.5 else i0 + 1, 3:7]).matrix()
             tilt = _quat_angle(R, R_base_ref)
             slip, wr = [], []
-            for ct in contacts:
+            for ct, t_free in zip(contacts, free_from, strict=True):
+                hand = robot.limb(ct.limb).kind == "hand"
+                if t > t_free:
+                    if hand:
+                        self._detach(ct.limb)
+                    slip.append(np.nan)
+                    wr.append(np.zeros(6))
+                    continue
                 cp, _ = self.contact_pose(ct.limb)
                 slip.append(float(np.linalg.norm(cp - ct.position)))
-                hand = robot.limb(ct.limb).kind == "hand"
                 wr.append(self._hand_wrench(ct) if hand else self._foot_wrench(ct))
                 if hand and ct.limb in self._constraints and slip[-1] > cfg.grasp_slip:
                     self._detach(ct.limb)
@@ -585,7 +601,7 @@ class Executor:
         tau_arr = np.array(rec["tau"])
         slip_arr = np.array(rec["slip"]).reshape(len(rec["t"]), len(contacts))
         ratio = np.abs(tau_arr) / tau_max
-        max_slip = {lb: float(slip_arr[:, k].max()) for k, lb in enumerate(limbs)}
+        max_slip = {lb: float(np.nanmax(slip_arr[:, k], initial=0.0)) for k, lb in enumerate(limbs)}
         slipped = [lb for lb, s in max_slip.items() if s > slip_limit]
         missed = None
         if traj.swing_target is not None and not fall:

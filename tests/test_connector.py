@@ -181,3 +181,32 @@ def test_plot_knee_torques_writes_png(tmp_path):
     trs = [time_trajectory(robot, paths()[0], T, samples=31) for T in (1.0, 4.0)]
     out = plot_knee_torques(robot, trs, tmp_path / "fig12.png")
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_released_foot_is_held_while_loaded_then_lifts_to_its_end_pose():
+    """A remove whose end key pose has the foot off its contact (as the sequencer's): the foot
+    stays on its contact while it carries load, which is zero from ``release`` on, then
+    leaves along the contact normal to the end pose (no IK target out of the leg's reach)."""
+    import dataclasses
+
+    from planner.ik import solve_ik
+
+    scene, robot, (s0, s1, _, _) = climb_step_key_poses()
+    foot = s0.contact("right_foot")
+    lifted = dataclasses.replace(foot, position=foot.position + 0.05 * foot.normal)
+    q1 = solve_ik(robot, [*s1.contacts, lifted], s1.com, s1.q, scene.bodies).q
+    end = dataclasses.replace(s1, q=np.asarray(q1))
+    path = connect(robot, s0, end, scene.bodies, release=0.5)
+    assert path.lifted == ("right_foot",) and path.release == 0.5
+    k = [c.limb for c in path.contacts].index("right_foot")
+    assert path.wrench_bounds(0.25)[k] == pytest.approx(0.5)
+    assert path.wrench_bounds(0.5)[k] == 0.0 and path.wrench_bounds(0.9)[k] == 0.0
+    data = robot.model.createData()
+    fid = robot.limb("right_foot").frame_id
+    for sigma, target in ((0.2, foot.position), (0.45, foot.position), (1.0, lifted.position)):
+        pin.framesForwardKinematics(robot.model, data, path.q(sigma))
+        err = np.linalg.norm(data.oMf[fid].translation - target)
+        assert err < 5e-3, (sigma, err)
+    # the held contact keeps its pose (a hand's remove): no lift-off, load to the end
+    held = connect(robot, s0, s1, scene.bodies)
+    assert held.lifted == () and held.release == 1.0
