@@ -515,8 +515,9 @@ class Executor:
         free_from = np.full(len(contacts), np.inf)
         if traj.wrench_bounds is not None:
             for k in range(len(contacts)):
-                zero = np.flatnonzero(np.asarray(traj.wrench_bounds)[:, k] <= 0.0)
-                if len(zero) and zero[0] < len(traj.times) - 1:
+                u = np.asarray(traj.wrench_bounds)[:, k]
+                zero = np.flatnonzero(u <= 0.0)
+                if u[0] > 0 and len(zero) and zero[0] < len(traj.times) - 1:  # loaded first
                     free_from[k] = traj.times[zero[0]]
         data_q = traj.q
         qa_ref_all = data_q[:, self._qidx]

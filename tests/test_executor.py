@@ -114,3 +114,28 @@ def test_swing_limb_off_target_fails_the_run():
     assert ok.success and ok.landing_error < 0.02, ok.reason
     assert not rep.success and rep.reason.startswith("landing missed: right_foot")
     assert abs(rep.landing_error - 0.05) < 0.01
+
+
+def test_released_foot_that_lifts_off_is_not_a_slip():
+    """A remove whose end pose lifts the foot 5 cm: the executor stops measuring its slip
+    when its load is zero (``nan`` from then on) and the run succeeds; the other contacts'
+    slips are still measured throughout."""
+    from planner.connector import connect
+    from planner.ik import solve_ik
+
+    scene, robot, (s0, s1, _, _) = climb_step_key_poses()
+    foot = s0.contact("right_foot")
+    lifted = dataclasses.replace(foot, position=foot.position + 0.05 * foot.normal)
+    q1 = solve_ik(robot, [*s1.contacts, lifted], s1.com, s1.q, scene.bodies).q
+    end = dataclasses.replace(s1, q=np.asarray(q1))
+    path = connect(robot, s0, end, scene.bodies)
+    tr = time_trajectory(robot, path, 4.0, dt=0.01)
+    rep = execute(robot, tr, scene.bodies)
+    k = rep.contact_limbs.index("right_foot")
+    t_free = tr.times[np.flatnonzero(tr.wrench_bounds[:, k] <= 0)[0]]
+    assert np.all(np.isfinite(rep.slip[rep.times <= t_free, k]))
+    assert np.all(np.isnan(rep.slip[rep.times > t_free, k]))
+    others = [j for j in range(len(rep.contact_limbs)) if j != k]
+    assert np.all(np.isfinite(rep.slip[:, others]))
+    assert rep.success, rep.reason
+    assert rep.max_slip["right_foot"] < 0.02
