@@ -38,6 +38,7 @@ import numpy as np
 import pinocchio as pin
 import pybullet as p
 
+from planner.collision import srdf_disabled_pairs
 from planner.exceptions import FrameNotFound, InvalidInput, PlannerError
 from planner.geometry import Body, Box, Cylinder
 from planner.robot import Robot
@@ -242,9 +243,17 @@ class PyBulletWorld:
         """Pick the link pairs checked for self-collision; disable the others in the simulation.
 
         Ignored pairs: links on the same rigid body or on adjacent rigid bodies (joined by one
-        movable joint), and pairs already penetrating at the robot's reference configuration
-        (the ``Default`` rule of MoveIt's SRDF), which are modelling overlaps.
+        movable joint), the pairs the robot's SRDF disables (as the planner's collision model,
+        :func:`planner.collision.srdf_disabled_pairs`: adjacent or never colliding on the
+        real meshes), and pairs already penetrating at the robot's reference configuration
+        (the ``Default`` rule of MoveIt's SRDF), which are modelling overlaps. Without the
+        SRDF rule, Talos's ``arm_right_5_link`` hull penetrated ``wrist_right_ft_link``'s by
+        3.4 mm at a planned wrist angle of the step ladder (reach state 11 at torque scale
+        0.6): a 23.7 kN self-contact that pushed the grasping hand with 1.7 kN (planned:
+        89 N) and made the robot fall in 0.25 s.
         """
+        srdf = srdf_disabled_pairs(self.robot)
+        name = {i: self.link_names[i + 1] for i in self._collision_links}
         group = {i: self._rigid_group(i) for i in self._collision_links}
         parent_group = {
             g: (self._rigid_group(self._link_parent[g]) if g >= 0 else None)
@@ -255,6 +264,8 @@ class PyBulletWorld:
             for b in self._collision_links[a_i + 1 :]:
                 ga, gb = group[a], group[b]
                 if ga == gb or parent_group[ga] == gb or parent_group[gb] == ga:
+                    continue
+                if frozenset((name[a], name[b])) in srdf:
                     continue
                 candidates.append((a, b))
         self._self_pairs: tuple[tuple[int, int], ...] = tuple(candidates)

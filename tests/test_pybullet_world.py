@@ -211,3 +211,14 @@ def test_base_state_is_the_root_link_frame_and_its_twist(talos):
         pos1, R1, v1, w1 = world.base_state()  # the free joints exchange momentum: midpoint
         np.testing.assert_allclose((pos1 - pos) / 1e-5, (v + v1) / 2, atol=1e-3)
         np.testing.assert_allclose(pin.log3(R1 @ R.T) / 1e-5, (w + w1) / 2, atol=1e-3)
+
+
+def test_self_collision_skips_the_srdf_disabled_pairs(talos, talos_world):
+    """The simulation checks none of the link pairs the SRDF disables (as the planner), e.g.
+    Talos's forearm and wrist F/T sensor, whose hulls overlap at some wrist angles."""
+    from planner.collision import srdf_disabled_pairs
+
+    disabled = srdf_disabled_pairs(talos)
+    pairs = {frozenset(pr) for pr in talos_world.self_collision_pairs}
+    assert pairs and not pairs & disabled
+    assert frozenset(("arm_right_5_link", "wrist_right_ft_link")) in disabled
