@@ -41,6 +41,14 @@ velocity motors disabled (``VELOCITY_CONTROL`` with zero force) and the torques 
   only external forces accelerate, is fed back rather than the base pose: damping the base's
   angular velocity through one leg while the hands held the upper body chattered at 500 Hz
   (the pelvis's own small inertia) and made a foot slip 5 cm in 0.25 s.
+  When a grasp carries load (``balance_hands``), the horizontal part of ``f`` is split over
+  the hands instead, in proportion to their planned force magnitudes, as pure forces at
+  their contact points (``J_a^T [I; 0]``: with the moment ``(c - p) x f`` the single grasp
+  of segment 2 held the wrist joints at their torque limit the whole motion), and the feet
+  produce only its vertical part: a grasp is bilateral and holds any direction, a foot's
+  horizontal force is bounded by friction. On the step ladder at torque scale 0.6 the
+  hand-supported stances need 73-92 % of the feet's friction (``mu`` 0.3), and the foot-only
+  impedance made a foot slip 0.25-0.4 m within 0.3 s (segments 12 and 17, which pass now).
 
 Contacts:
 
@@ -118,6 +126,9 @@ class ExecutorConfig:
             it (no collisions of its distal links with the target body).
         balance_omega: natural frequency [rad/s] of the CoM impedance realised by the feet
             (module docstring); 0 turns it off.
+        balance_hands: with a loaded grasp, the hands realise the impedance's horizontal
+            force and the feet only its vertical one (module docstring); ``False``: the feet
+            realise all of it.
     """
 
     timestep: float = 1e-3
@@ -135,6 +146,7 @@ class ExecutorConfig:
     grasp: str = "fixed"
     grasp_approach: float = 0.08
     balance_omega: float = 10.0
+    balance_hands: bool = True
 
 
 @dataclass(frozen=True)
@@ -238,32 +250,50 @@ class ComBalance:
         com, vcom: planned CoM position [m] and velocity [m/s], world, shape (N, 3).
     """
 
-    def __init__(self, robot: Robot, traj: Trajectory, omega: float):
+    def __init__(self, robot: Robot, traj: Trajectory, omega: float, hands: bool = True):
         m = robot.model
         self.model, self.data = m, m.createData()
         self.mass, self.omega = robot.mass, omega
-        feet = [k for k, ct in enumerate(traj.contacts) if robot.limb(ct.limb).kind == "foot"]
+        kind = [robot.limb(ct.limb).kind for ct in traj.contacts]
+        feet = [k for k, kd in enumerate(kind) if kd == "foot"]
+        grasps = [k for k, kd in enumerate(kind) if kd == "hand"] if hands else []
         n = len(traj.times)
         self.H = np.zeros((n, m.nv - 6, 3))
         self.com = np.zeros((n, 3))
         self.vcom = np.zeros((n, 3))
-        fz = np.clip(np.nan_to_num(np.asarray(traj.wrenches)[:, feet, 2]), 0.0, None)
+        W = np.nan_to_num(np.asarray(traj.wrenches))
+        fz = np.clip(W[:, feet, 2], 0.0, None)
+        fh = np.linalg.norm(W[:, grasps, :3], axis=2)
+        xy, z = np.diag([1.0, 1.0, 0.0]), np.diag([0.0, 0.0, 1.0])
         data = self.data
         for i in range(n):
             q, v = np.asarray(traj.q[i]), np.asarray(traj.dq[i])
             self.com[i] = pin.centerOfMass(m, data, q, v)
             self.vcom[i] = data.vcom[0]
             total = fz[i].sum() if feet else 0.0
-            if total <= 0:
+            held = fh[i].sum() if grasps else 0.0
+            if total <= 0 and held <= 0:
                 continue
             pin.computeJointJacobians(m, data, q)
             pin.updateFramePlacements(m, data)
-            for k, fk in zip(feet, fz[i], strict=True):
+
+            # with a loaded grasp the hands take the horizontal part, the feet the vertical one
+            shares = []
+            if total > 0:
+                P = z if held > 0 else np.eye(3)
+                shares += [(k, fk / total, P) for k, fk in zip(feet, fz[i], strict=True)]
+            if held > 0:
+                P = xy if total > 0 else np.eye(3)
+                shares += [(k, fk / held, P) for k, fk in zip(grasps, fh[i], strict=True)]
+            for k, weight, P in shares:
                 fid = robot.limb(traj.contacts[k].limb).frame_id
                 J = pin.getFrameJacobian(m, data, fid, pin.LOCAL_WORLD_ALIGNED)
-                # ground wrench at the contact point [N, N m], world axes, of a force f at the CoM
-                A = np.vstack([np.eye(3), pin.skew(self.com[i] - data.oMf[fid].translation)])
-                self.H[i] -= (fk / total) * J[:, 6:].T @ A
+                # wrench at the contact point [N, N m], world axes, of a force P f at the CoM
+                arm = self.com[i] - data.oMf[fid].translation
+                if kind[k] == "hand":  # a pure force at the grasp (module docstring)
+                    arm = np.zeros(3)
+                A = np.vstack([np.eye(3), pin.skew(arm)])
+                self.H[i] -= weight * J[:, 6:].T @ A @ P
 
     def torques(self, q: np.ndarray, v: np.ndarray, i: int) -> np.ndarray:
         """Joint torques [N m] (nu,) pulling the CoM of state ``q``, ``v`` to sample ``i``'s."""
@@ -496,7 +526,9 @@ class Executor:
         kp = inertia * cfg.omega**2
         kd = 2.0 * inertia * cfg.omega
         tau_max = instantaneous_robot(robot).tau_max  # the motors: tau_max / 0.7 (connector)
-        balance = ComBalance(robot, traj, cfg.balance_omega) if cfg.balance_omega > 0 else None
+        balance = None
+        if cfg.balance_omega > 0:
+            balance = ComBalance(robot, traj, cfg.balance_omega, hands=cfg.balance_hands)
         tau_ff = np.nan_to_num(traj.tau) if cfg.feedforward else np.zeros_like(traj.tau)
         if cfg.feedforward:  # the URDF's viscous joint damping, which PyBullet simulates
             tau_ff = tau_ff + robot.model.damping[6:] * np.asarray(traj.dq[:, 6:])

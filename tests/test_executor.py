@@ -49,7 +49,9 @@ def test_too_fast_motion_saturates_torques():
     hold = hold_report()
     # motors at their (instantaneous) limit in a good part of the motion; never in a hold
     assert rep.peak_tau_ratio == 1.0 and rep.saturation > 0.2
-    assert hold.saturation == 0.0 and hold.peak_tau_ratio < 0.5
+    # the hold's peak (0.64 measured) is in the arms, which realise the CoM impedance's
+    # horizontal force since the grasps do (before: 0.4x, feet only)
+    assert hold.saturation == 0.0 and hold.peak_tau_ratio < 0.7
 
 
 def test_report_to_dict_is_json_and_gif_is_written(tmp_path):
@@ -70,7 +72,7 @@ def test_com_balance_torques_make_the_ground_push_the_com():
     as f applied at the CoM (Pinocchio's CoM Jacobian)."""
     _, robot, states = climb_step_key_poses()
     traj = hold_trajectory(robot, states[0], 0.1)
-    bal = ComBalance(robot, traj, 10.0)
+    bal = ComBalance(robot, traj, 10.0, hands=False)
     f = np.array([30.0, -20.0, 50.0])
     tau = bal.H[0] @ f
     m, q = robot.model, np.asarray(traj.q[0])
@@ -139,3 +141,32 @@ def test_released_foot_that_lifts_off_is_not_a_slip():
     assert np.all(np.isfinite(rep.slip[:, others]))
     assert rep.success, rep.reason
     assert rep.max_slip["right_foot"] < 0.02
+
+
+def test_com_balance_with_grasps_hands_push_horizontally_feet_vertically():
+    """With loaded grasps, the hands produce the horizontal part of f as pure forces at their
+    contact points (shared as their planned force magnitudes) and the feet its vertical part
+    (as their planned normal forces): the resultant of all the limb wrenches is f."""
+    _, robot, states = climb_step_key_poses()
+    traj = hold_trajectory(robot, states[0], 0.1)
+    f = np.array([30.0, -20.0, 50.0])
+    tau = ComBalance(robot, traj, 10.0).H[0] @ f
+    m, q = robot.model, np.asarray(traj.q[0])
+    data = m.createData()
+    pin.computeJointJacobians(m, data, q)
+    pin.updateFramePlacements(m, data)
+    force, hands_xy, feet_z = np.zeros(3), np.zeros(3), np.zeros(3)
+    for c in traj.contacts:
+        idx = np.array([robot.joint_index(j) for j in robot.limb(c.limb).own_joints])
+        J = pin.getFrameJacobian(m, data, robot.limb(c.limb).frame_id, pin.LOCAL_WORLD_ALIGNED)
+        dF = np.linalg.lstsq(-J[:, 6 + idx].T, tau[idx], rcond=None)[0]
+        np.testing.assert_allclose(-J[:, 6 + idx].T @ dF, tau[idx], atol=1e-8)
+        force += dF[:3]
+        if robot.limb(c.limb).kind == "hand":
+            hands_xy += dF[:3]
+            np.testing.assert_allclose(dF[3:], 0.0, atol=1e-8)  # a pure force
+        else:
+            feet_z += dF[:3]
+    np.testing.assert_allclose(force, f, atol=1e-8)
+    np.testing.assert_allclose(hands_xy, [f[0], f[1], 0.0], atol=1e-8)
+    np.testing.assert_allclose(feet_z, [0.0, 0.0, f[2]], atol=1e-8)
