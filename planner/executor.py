@@ -41,6 +41,14 @@ velocity motors disabled (``VELOCITY_CONTROL`` with zero force) and the torques 
   only external forces accelerate, is fed back rather than the base pose: damping the base's
   angular velocity through one leg while the hands held the upper body chattered at 500 Hz
   (the pelvis's own small inertia) and made a foot slip 5 cm in 0.25 s.
+  When a grasp carries load (``balance_hands``), the horizontal part of ``f`` is split over
+  the hands instead, in proportion to their planned force magnitudes, as pure forces at
+  their contact points (``J_a^T [I; 0]``: with the moment ``(c - p) x f`` the single grasp
+  of segment 2 held the wrist joints at their torque limit the whole motion), and the feet
+  produce only its vertical part: a grasp is bilateral and holds any direction, a foot's
+  horizontal force is bounded by friction. On the step ladder at torque scale 0.6 the
+  hand-supported stances need 73-92 % of the feet's friction (``mu`` 0.3), and the foot-only
+  impedance made a foot slip 0.25-0.4 m within 0.3 s (segments 12 and 17, which pass now).
 
 Contacts:
 
@@ -67,7 +75,9 @@ Measurements, at every ``record_every`` steps: applied joint torques [N m]; cont
 in the planned contact frames [N, N m] (feet: sum of ``p.getContactPoints`` normal and lateral
 forces with their moments about the contact point; hands: ``p.getConstraintState`` forces,
 world axes, as the force on the robot); slip of each contact (distance [m] of its contact
-frame from the planned position); base position and tilt; the measured BRLV
+frame from the planned position; a released contact whose load ends before the motion does,
+see :func:`planner.connector.connect`, is free from then on: ``nan``, and a hand's constraint
+is removed); base position and tilt; the measured BRLV
 (:func:`planner.brlv.compute_brlv` of the applied torques and measured wrenches). A fall is a
 base drop of more than ``fall_height`` below the planned base height or a tilt of more than
 ``fall_tilt`` from the planned base orientation; the run stops there.
@@ -116,6 +126,9 @@ class ExecutorConfig:
             it (no collisions of its distal links with the target body).
         balance_omega: natural frequency [rad/s] of the CoM impedance realised by the feet
             (module docstring); 0 turns it off.
+        balance_hands: with a loaded grasp, the hands realise the impedance's horizontal
+            force and the feet only its vertical one (module docstring); ``False``: the feet
+            realise all of it.
     """
 
     timestep: float = 1e-3
@@ -133,6 +146,7 @@ class ExecutorConfig:
     grasp: str = "fixed"
     grasp_approach: float = 0.08
     balance_omega: float = 10.0
+    balance_hands: bool = True
 
 
 @dataclass(frozen=True)
@@ -157,7 +171,7 @@ class ExecutionReport:
         tau: applied torques [N m], (N, nu).
         wrenches: measured contact wrenches [N, N m], (N, k, 6), planned contact frames
             (``contact_limbs`` order).
-        slip: slip [m] per contact, (N, k).
+        slip: slip [m] per contact, (N, k) (``nan`` once a released contact is free).
         base_position: base position [m], world, (N, 3).
         base_tilt: base tilt [rad] from the planned orientation, (N,).
         brlv_max: measured ``max |BRLV|`` [-], (N,).
@@ -236,32 +250,50 @@ class ComBalance:
         com, vcom: planned CoM position [m] and velocity [m/s], world, shape (N, 3).
     """
 
-    def __init__(self, robot: Robot, traj: Trajectory, omega: float):
+    def __init__(self, robot: Robot, traj: Trajectory, omega: float, hands: bool = True):
         m = robot.model
         self.model, self.data = m, m.createData()
         self.mass, self.omega = robot.mass, omega
-        feet = [k for k, ct in enumerate(traj.contacts) if robot.limb(ct.limb).kind == "foot"]
+        kind = [robot.limb(ct.limb).kind for ct in traj.contacts]
+        feet = [k for k, kd in enumerate(kind) if kd == "foot"]
+        grasps = [k for k, kd in enumerate(kind) if kd == "hand"] if hands else []
         n = len(traj.times)
         self.H = np.zeros((n, m.nv - 6, 3))
         self.com = np.zeros((n, 3))
         self.vcom = np.zeros((n, 3))
-        fz = np.clip(np.nan_to_num(np.asarray(traj.wrenches)[:, feet, 2]), 0.0, None)
+        W = np.nan_to_num(np.asarray(traj.wrenches))
+        fz = np.clip(W[:, feet, 2], 0.0, None)
+        fh = np.linalg.norm(W[:, grasps, :3], axis=2)
+        xy, z = np.diag([1.0, 1.0, 0.0]), np.diag([0.0, 0.0, 1.0])
         data = self.data
         for i in range(n):
             q, v = np.asarray(traj.q[i]), np.asarray(traj.dq[i])
             self.com[i] = pin.centerOfMass(m, data, q, v)
             self.vcom[i] = data.vcom[0]
             total = fz[i].sum() if feet else 0.0
-            if total <= 0:
+            held = fh[i].sum() if grasps else 0.0
+            if total <= 0 and held <= 0:
                 continue
             pin.computeJointJacobians(m, data, q)
             pin.updateFramePlacements(m, data)
-            for k, fk in zip(feet, fz[i], strict=True):
+
+            # with a loaded grasp the hands take the horizontal part, the feet the vertical one
+            shares = []
+            if total > 0:
+                P = z if held > 0 else np.eye(3)
+                shares += [(k, fk / total, P) for k, fk in zip(feet, fz[i], strict=True)]
+            if held > 0:
+                P = xy if total > 0 else np.eye(3)
+                shares += [(k, fk / held, P) for k, fk in zip(grasps, fh[i], strict=True)]
+            for k, weight, P in shares:
                 fid = robot.limb(traj.contacts[k].limb).frame_id
                 J = pin.getFrameJacobian(m, data, fid, pin.LOCAL_WORLD_ALIGNED)
-                # ground wrench at the contact point [N, N m], world axes, of a force f at the CoM
-                A = np.vstack([np.eye(3), pin.skew(self.com[i] - data.oMf[fid].translation)])
-                self.H[i] -= (fk / total) * J[:, 6:].T @ A
+                # wrench at the contact point [N, N m], world axes, of a force P f at the CoM
+                arm = self.com[i] - data.oMf[fid].translation
+                if kind[k] == "hand":  # a pure force at the grasp (module docstring)
+                    arm = np.zeros(3)
+                A = np.vstack([np.eye(3), pin.skew(arm)])
+                self.H[i] -= weight * J[:, 6:].T @ A @ P
 
     def torques(self, q: np.ndarray, v: np.ndarray, i: int) -> np.ndarray:
         """Joint torques [N m] (nu,) pulling the CoM of state ``q``, ``v`` to sample ``i``'s."""
@@ -494,7 +526,9 @@ class Executor:
         kp = inertia * cfg.omega**2
         kd = 2.0 * inertia * cfg.omega
         tau_max = instantaneous_robot(robot).tau_max  # the motors: tau_max / 0.7 (connector)
-        balance = ComBalance(robot, traj, cfg.balance_omega) if cfg.balance_omega > 0 else None
+        balance = None
+        if cfg.balance_omega > 0:
+            balance = ComBalance(robot, traj, cfg.balance_omega, hands=cfg.balance_hands)
         tau_ff = np.nan_to_num(traj.tau) if cfg.feedforward else np.zeros_like(traj.tau)
         if cfg.feedforward:  # the URDF's viscous joint damping, which PyBullet simulates
             tau_ff = tau_ff + robot.model.damping[6:] * np.asarray(traj.dq[:, 6:])
@@ -508,6 +542,15 @@ class Executor:
         camera = cfg.camera
         fall, lost, reason = False, [], ""
         limbs = [ct.limb for ct in contacts]
+        # a released contact whose load ends before the motion does (its limb lifts off, see
+        # planner.connector.connect) is free from then on: its slip no longer counts
+        free_from = np.full(len(contacts), np.inf)
+        if traj.wrench_bounds is not None:
+            for k in range(len(contacts)):
+                u = np.asarray(traj.wrench_bounds)[:, k]
+                zero = np.flatnonzero(u <= 0.0)
+                if u[0] > 0 and len(zero) and zero[0] < len(traj.times) - 1:  # loaded first
+                    free_from[k] = traj.times[zero[0]]
         data_q = traj.q
         qa_ref_all = data_q[:, self._qidx]
         dqa_ref_all = traj.dq[:, 6:]
@@ -556,10 +599,16 @@ class Executor:
             R_base_ref = pin.Quaternion(data_q[i0 if a < 0.5 else i0 + 1, 3:7]).matrix()
             tilt = _quat_angle(R, R_base_ref)
             slip, wr = [], []
-            for ct in contacts:
+            for ct, t_free in zip(contacts, free_from, strict=True):
+                hand = robot.limb(ct.limb).kind == "hand"
+                if t > t_free:
+                    if hand:
+                        self._detach(ct.limb)
+                    slip.append(np.nan)
+                    wr.append(np.zeros(6))
+                    continue
                 cp, _ = self.contact_pose(ct.limb)
                 slip.append(float(np.linalg.norm(cp - ct.position)))
-                hand = robot.limb(ct.limb).kind == "hand"
                 wr.append(self._hand_wrench(ct) if hand else self._foot_wrench(ct))
                 if hand and ct.limb in self._constraints and slip[-1] > cfg.grasp_slip:
                     self._detach(ct.limb)
@@ -585,7 +634,7 @@ class Executor:
         tau_arr = np.array(rec["tau"])
         slip_arr = np.array(rec["slip"]).reshape(len(rec["t"]), len(contacts))
         ratio = np.abs(tau_arr) / tau_max
-        max_slip = {lb: float(slip_arr[:, k].max()) for k, lb in enumerate(limbs)}
+        max_slip = {lb: float(np.nanmax(slip_arr[:, k], initial=0.0)) for k, lb in enumerate(limbs)}
         slipped = [lb for lb, s in max_slip.items() if s > slip_limit]
         missed = None
         if traj.swing_target is not None and not fall:
