@@ -190,7 +190,9 @@ def contact_from_candidate(limb: str, candidate, robot_mass: float, f_cst_scalin
     Args:
         limb: limb name.
         candidate: any object with ``position`` (3,) [m], ``rotation`` (3, 3) (world),
-            ``limits`` (:class:`TFMLimits` with the paper's literal F_cst and F0) and ``name``.
+            ``limits`` (:class:`TFMLimits` with the paper's literal F_cst and F0) and ``name``;
+            its ``limb_position`` (3,) [m], if it has one, is where the limb's contact frame
+            goes (e.g. the sole centre of a foot set back from a rung), else ``position``.
         robot_mass: robot mass [kg].
         f_cst_scaling: ``"mass"`` (default) scales F_cst *and* F0 by ``robot_mass / 58 kg``:
             the paper's values are for the 58 kg HRP-2, and a hand's allowance F0 (its grip)
@@ -206,7 +208,7 @@ def contact_from_candidate(limb: str, candidate, robot_mass: float, f_cst_scalin
         limits = replace(limits, f_cst=limits.f_cst * factor, f0=limits.f0 * factor)
     return ContactState(
         limb,
-        candidate.position,
+        getattr(candidate, "limb_position", candidate.position),
         candidate.rotation,
         limits,
         label=str(getattr(candidate, "name", "")),

@@ -153,22 +153,31 @@ def _check_reach(robot, contacts, q, reach_margin, d):
 
 
 def _touched_bodies(checker, contacts, touch_distance):
-    """``{limb: indices of the bodies within touch_distance [m] of its contact point}``.
+    """``{limb: indices of the bodies within touch_distance [m] of its contact region}``.
 
-    Cached on the checker per (contacts, distance): the optimizer calls the IK many times with
-    the same contacts.
+    The region is sampled at the contact point and at the ends of its CoP region (Eq. 3:
+    ``+-l_x`` along contact x, ``+-l_y`` along y): a foot whose sole centre is set back
+    from a rung (candidate ``limb_offset``) touches the rung under the ball of the foot, not
+    at the contact point. Cached on the checker per (contacts, distance): the optimizer calls
+    the IK many times with the same contacts.
     """
-    key = (touch_distance, tuple((c.limb, c.position.tobytes()) for c in contacts))
+    key = (
+        touch_distance,
+        tuple((c.limb, c.position.tobytes(), c.rotation.tobytes()) for c in contacts),
+    )
     cache = checker.__dict__.setdefault("_touched_cache", {})
     hit = cache.get(key)
     if hit is not None:
         return hit
     out = {}
     for c in contacts:
+        lx, ly = float(c.limits.l_x), float(c.limits.l_y)
+        offsets = np.array([[0, 0], [lx, 0], [-lx, 0], [0, ly], [0, -ly]], dtype=float)
+        pts = c.position + offsets @ c.rotation[:, :2].T
         near = [
             i
             for i, b in enumerate(checker.bodies)
-            if float(b.signed_distance(c.position[None])[0][0]) <= touch_distance
+            if float(np.min(b.signed_distance(pts)[0])) <= touch_distance
         ]
         if near:
             out[c.limb] = near

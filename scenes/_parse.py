@@ -148,7 +148,7 @@ class Reader:
     def candidate(self, v, name, table: Mapping[str, TFMLimits], cls: type) -> Any:
         """Check a candidate mapping and build ``cls(**fields)`` (``cls`` is ``Candidate``)."""
         keys = ("name", "kind", "limbs", "position", "rotation", "half_extents", "limits", "body")
-        d = self.mapping(v, name, required=keys, optional=("variant",))
+        d = self.mapping(v, name, required=keys, optional=("variant", "limb_offset"))
         limbs = d["limbs"]
         if not isinstance(limbs, list | tuple) or not limbs:
             self.fail(
@@ -174,6 +174,9 @@ class Reader:
                 half_extents=self.vector(d["half_extents"], _join(name, "half_extents"), 2, 0.0),
                 limits=limits,
                 body=self.integer(d["body"], _join(name, "body"), 0),
+                limb_offset=self.vector(
+                    d.get("limb_offset", (0.0, 0.0)), _join(name, "limb_offset"), 2
+                ),
             )
         except InvalidInput as e:
             self.fail(_join(name, e.field), e.reason)

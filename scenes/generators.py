@@ -75,7 +75,19 @@ class _Builder:
         self.bodies.append(b)
         return len(self.bodies) - 1
 
-    def add(self, name, kind, limbs, position, rotation, half_extents, limits, body, variant=""):
+    def add(
+        self,
+        name,
+        kind,
+        limbs,
+        position,
+        rotation,
+        half_extents,
+        limits,
+        body,
+        variant="",
+        limb_offset=(0.0, 0.0),
+    ):
         self.candidates.append(
             Candidate(
                 name=name,
@@ -87,6 +99,7 @@ class _Builder:
                 half_extents=half_extents,
                 limits=limits,
                 body=body,
+                limb_offset=limb_offset,
             )
         )
         return name
@@ -341,6 +354,7 @@ def vertical_ladder(
     hand_y: float = 0.15,
     foot_tilt_deg: float = 15.0,
     hand_tilt_deg: float = 45.0,
+    foot_setback: float = 0.05,
     climb_steps: int = 5,
     balance_hand_height: float = 1.05,
     mu: float = 0.3,
@@ -359,6 +373,10 @@ def vertical_ladder(
     horizontal toward the robot, ``u``/``d`` tilted ``hand_tilt_deg`` up/down. The default
     hand_y 0.15 m keeps Talos' gripper off the rails: at 0.18 m (4.5 cm from a rail) the IK
     stalled with the gripper against the rail for every ``h`` and ``u`` grasp tried.
+    The footholds' ``limb_offset`` puts the sole centre ``foot_setback`` behind the rung
+    (along contact x, toward the robot), the rung under the ball of the foot: with the sole
+    centred on rung ``k`` Talos' ankle and shin sit right under rung ``k + 1`` (measured: ankle
+    8 mm into rung 2 with the sole 5 cm above rung 1), and no foot reached rung 1 or 2.
 
     Stances: ``start`` (on the floor in front of the ladder) and ``balance`` (right foot on
     ``rung1/right/b``, hands on the rung nearest ``balance_hand_height`` above it, grasp ``h``).
@@ -372,6 +390,12 @@ def vertical_ladder(
         raise InvalidInput("n_rungs", n_rungs, "must be an integer >= 2")
     if not 1 <= climb_steps < n_rungs:
         raise InvalidInput("climb_steps", climb_steps, f"must be in [1, {n_rungs - 1}]")
+    if not 0.0 <= foot_setback <= contact_half_size:
+        raise InvalidInput(
+            "foot_setback",
+            foot_setback,
+            "must be in [0, contact_half_size]: the rung under the CoP",
+        )
     if max(foot_y, hand_y) + 0.02 > rail_y - rail_radius:
         raise InvalidInput("rail_y", rail_y, "rails must clear the foot and hand candidates")
     b = _Builder()
@@ -410,17 +434,19 @@ def vertical_ladder(
         )
         for side, sgn in _SIDES:
             for v, n in foot_normals.items():
+                R = contact_rotation(n, _EX)
                 p = np.array([ladder_distance, sgn * foot_y, rz]) + rung_radius * n
                 b.add(
                     f"rung{k}/{side}/{v}",
                     "rung",
                     (f"{side}_foot",),
                     p,
-                    contact_rotation(n, _EX),
+                    R,
                     (rung_radius, 0.08),
                     feet,
                     r,
                     variant=v,
+                    limb_offset=(-foot_setback, 0.0),
                 )
         for side, sgn in _SIDES:
             for v, n in grasps.items():

@@ -121,6 +121,11 @@ class Candidate:
         half_extents: usable area half sizes along contact x, y [m], shape (2,).
         limits: TFM limitations (Eq. 3) with the paper's literal ``F_cst``.
         body: index of the body carrying the candidate in :attr:`Scene.bodies`.
+        limb_offset: where the limb's contact frame (sole centre, grasp point) sits
+            relative to ``position``, along contact x and y [m], shape (2,); default 0. E.g.
+            ``(-0.05, 0)`` on a rung puts the sole centre 5 cm behind the rung, which then
+            lies under the ball of the foot. The contact's wrench, CoP region (Eq. 3) and
+            pose are those of the limb's frame at :attr:`limb_position`.
     """
 
     name: str
@@ -132,6 +137,7 @@ class Candidate:
     half_extents: np.ndarray
     limits: TFMLimits
     body: int
+    limb_offset: np.ndarray = field(default_factory=lambda: np.zeros(2))
 
     def __post_init__(self):
         for attr in ("name", "kind"):
@@ -156,6 +162,13 @@ class Candidate:
         if self.body < 0:
             raise InvalidInput("body", self.body, "must be >= 0")
         object.__setattr__(self, "body", int(self.body))
+        object.__setattr__(self, "limb_offset", _readonly(self.limb_offset, (2,), "limb_offset"))
+
+    @property
+    def limb_position(self) -> np.ndarray:
+        """Target of the limb's contact frame origin [m], world, shape (3,): ``position``
+        moved by :attr:`limb_offset` in the contact plane."""
+        return self.position + self.rotation[:, :2] @ self.limb_offset
 
     @property
     def normal(self) -> np.ndarray:
@@ -179,6 +192,7 @@ class Candidate:
             "half_extents": self.half_extents.tolist(),
             "limits": limits_name if limits_name is not None else self.limits.to_dict(),
             "body": self.body,
+            **({"limb_offset": self.limb_offset.tolist()} if np.any(self.limb_offset) else {}),
         }
 
     @classmethod

@@ -3,8 +3,8 @@ version: 1
 name: vertical_ladder
 seed: null
 params: {rung_spacing: 0.2, n_rungs: 20, ladder_distance: 0.45, rung_radius: 0.02, rail_y: 0.25, rail_radius: 0.025,
-  rail_extension: 1.0, foot_y: 0.1, hand_y: 0.15, foot_tilt_deg: 15.0, hand_tilt_deg: 45.0, climb_steps: 5,
-  balance_hand_height: 1.05, mu: 0.3, mu_z: 0.1, contact_half_size: 0.05}
+  rail_extension: 1.0, foot_y: 0.1, hand_y: 0.15, foot_tilt_deg: 15.0, hand_tilt_deg: 45.0, foot_setback: 0.05,
+  climb_steps: 5, balance_hand_height: 1.05, mu: 0.3, mu_z: 0.1, contact_half_size: 0.05}
 planner: {alpha: 1.4, beta: 1.0, gamma: 1.0, torque_scale: 0.7}
 target_direction: [0.0, 0.0, 1.0]
 goal: {height: 1.0}
@@ -272,6 +272,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 3
+  limb_offset: [-0.05, 0.0]
 - name: rung1/left/b
   kind: rung
   variant: b
@@ -284,6 +285,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 3
+  limb_offset: [-0.05, 0.0]
 - name: rung1/left/c
   kind: rung
   variant: c
@@ -296,6 +298,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 3
+  limb_offset: [-0.05, 0.0]
 - name: rung1/right/a
   kind: rung
   variant: a
@@ -308,6 +311,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 3
+  limb_offset: [-0.05, 0.0]
 - name: rung1/right/b
   kind: rung
   variant: b
@@ -320,6 +324,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 3
+  limb_offset: [-0.05, 0.0]
 - name: rung1/right/c
   kind: rung
   variant: c
@@ -332,6 +337,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 3
+  limb_offset: [-0.05, 0.0]
 - name: rung1/left_hand/h
   kind: rung
   variant: h
@@ -416,6 +422,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 4
+  limb_offset: [-0.05, 0.0]
 - name: rung2/left/b
   kind: rung
   variant: b
@@ -428,6 +435,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 4
+  limb_offset: [-0.05, 0.0]
 - name: rung2/left/c
   kind: rung
   variant: c
@@ -440,6 +448,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 4
+  limb_offset: [-0.05, 0.0]
 - name: rung2/right/a
   kind: rung
   variant: a
@@ -452,6 +461,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 4
+  limb_offset: [-0.05, 0.0]
 - name: rung2/right/b
   kind: rung
   variant: b
@@ -464,6 +474,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 4
+  limb_offset: [-0.05, 0.0]
 - name: rung2/right/c
   kind: rung
   variant: c
@@ -476,6 +487,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 4
+  limb_offset: [-0.05, 0.0]
 - name: rung2/left_hand/h
   kind: rung
   variant: h
@@ -560,6 +572,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 5
+  limb_offset: [-0.05, 0.0]
 - name: rung3/left/b
   kind: rung
   variant: b
@@ -572,6 +585,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 5
+  limb_offset: [-0.05, 0.0]
 - name: rung3/left/c
   kind: rung
   variant: c
@@ -584,6 +598,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 5
+  limb_offset: [-0.05, 0.0]
 - name: rung3/right/a
   kind: rung
   variant: a
@@ -596,6 +611,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 5
+  limb_offset: [-0.05, 0.0]
 - name: rung3/right/b
   kind: rung
   variant: b
@@ -608,6 +624,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 5
+  limb_offset: [-0.05, 0.0]
 - name: rung3/right/c
   kind: rung
   variant: c
@@ -620,6 +637,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 5
+  limb_offset: [-0.05, 0.0]
 - name: rung3/left_hand/h
   kind: rung
   variant: h
@@ -704,6 +722,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 6
+  limb_offset: [-0.05, 0.0]
 - name: rung4/left/b
   kind: rung
   variant: b
@@ -716,6 +735,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 6
+  limb_offset: [-0.05, 0.0]
 - name: rung4/left/c
   kind: rung
   variant: c
@@ -728,6 +748,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 6
+  limb_offset: [-0.05, 0.0]
 - name: rung4/right/a
   kind: rung
   variant: a
@@ -740,6 +761,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 6
+  limb_offset: [-0.05, 0.0]
 - name: rung4/right/b
   kind: rung
   variant: b
@@ -752,6 +774,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 6
+  limb_offset: [-0.05, 0.0]
 - name: rung4/right/c
   kind: rung
   variant: c
@@ -764,6 +787,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 6
+  limb_offset: [-0.05, 0.0]
 - name: rung4/left_hand/h
   kind: rung
   variant: h
@@ -848,6 +872,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 7
+  limb_offset: [-0.05, 0.0]
 - name: rung5/left/b
   kind: rung
   variant: b
@@ -860,6 +885,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 7
+  limb_offset: [-0.05, 0.0]
 - name: rung5/left/c
   kind: rung
   variant: c
@@ -872,6 +898,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 7
+  limb_offset: [-0.05, 0.0]
 - name: rung5/right/a
   kind: rung
   variant: a
@@ -884,6 +911,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 7
+  limb_offset: [-0.05, 0.0]
 - name: rung5/right/b
   kind: rung
   variant: b
@@ -896,6 +924,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 7
+  limb_offset: [-0.05, 0.0]
 - name: rung5/right/c
   kind: rung
   variant: c
@@ -908,6 +937,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 7
+  limb_offset: [-0.05, 0.0]
 - name: rung5/left_hand/h
   kind: rung
   variant: h
@@ -992,6 +1022,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 8
+  limb_offset: [-0.05, 0.0]
 - name: rung6/left/b
   kind: rung
   variant: b
@@ -1004,6 +1035,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 8
+  limb_offset: [-0.05, 0.0]
 - name: rung6/left/c
   kind: rung
   variant: c
@@ -1016,6 +1048,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 8
+  limb_offset: [-0.05, 0.0]
 - name: rung6/right/a
   kind: rung
   variant: a
@@ -1028,6 +1061,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 8
+  limb_offset: [-0.05, 0.0]
 - name: rung6/right/b
   kind: rung
   variant: b
@@ -1040,6 +1074,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 8
+  limb_offset: [-0.05, 0.0]
 - name: rung6/right/c
   kind: rung
   variant: c
@@ -1052,6 +1087,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 8
+  limb_offset: [-0.05, 0.0]
 - name: rung6/left_hand/h
   kind: rung
   variant: h
@@ -1136,6 +1172,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 9
+  limb_offset: [-0.05, 0.0]
 - name: rung7/left/b
   kind: rung
   variant: b
@@ -1148,6 +1185,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 9
+  limb_offset: [-0.05, 0.0]
 - name: rung7/left/c
   kind: rung
   variant: c
@@ -1160,6 +1198,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 9
+  limb_offset: [-0.05, 0.0]
 - name: rung7/right/a
   kind: rung
   variant: a
@@ -1172,6 +1211,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 9
+  limb_offset: [-0.05, 0.0]
 - name: rung7/right/b
   kind: rung
   variant: b
@@ -1184,6 +1224,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 9
+  limb_offset: [-0.05, 0.0]
 - name: rung7/right/c
   kind: rung
   variant: c
@@ -1196,6 +1237,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 9
+  limb_offset: [-0.05, 0.0]
 - name: rung7/left_hand/h
   kind: rung
   variant: h
@@ -1280,6 +1322,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 10
+  limb_offset: [-0.05, 0.0]
 - name: rung8/left/b
   kind: rung
   variant: b
@@ -1292,6 +1335,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 10
+  limb_offset: [-0.05, 0.0]
 - name: rung8/left/c
   kind: rung
   variant: c
@@ -1304,6 +1348,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 10
+  limb_offset: [-0.05, 0.0]
 - name: rung8/right/a
   kind: rung
   variant: a
@@ -1316,6 +1361,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 10
+  limb_offset: [-0.05, 0.0]
 - name: rung8/right/b
   kind: rung
   variant: b
@@ -1328,6 +1374,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 10
+  limb_offset: [-0.05, 0.0]
 - name: rung8/right/c
   kind: rung
   variant: c
@@ -1340,6 +1387,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 10
+  limb_offset: [-0.05, 0.0]
 - name: rung8/left_hand/h
   kind: rung
   variant: h
@@ -1424,6 +1472,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 11
+  limb_offset: [-0.05, 0.0]
 - name: rung9/left/b
   kind: rung
   variant: b
@@ -1436,6 +1485,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 11
+  limb_offset: [-0.05, 0.0]
 - name: rung9/left/c
   kind: rung
   variant: c
@@ -1448,6 +1498,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 11
+  limb_offset: [-0.05, 0.0]
 - name: rung9/right/a
   kind: rung
   variant: a
@@ -1460,6 +1511,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 11
+  limb_offset: [-0.05, 0.0]
 - name: rung9/right/b
   kind: rung
   variant: b
@@ -1472,6 +1524,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 11
+  limb_offset: [-0.05, 0.0]
 - name: rung9/right/c
   kind: rung
   variant: c
@@ -1484,6 +1537,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 11
+  limb_offset: [-0.05, 0.0]
 - name: rung9/left_hand/h
   kind: rung
   variant: h
@@ -1568,6 +1622,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 12
+  limb_offset: [-0.05, 0.0]
 - name: rung10/left/b
   kind: rung
   variant: b
@@ -1580,6 +1635,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 12
+  limb_offset: [-0.05, 0.0]
 - name: rung10/left/c
   kind: rung
   variant: c
@@ -1592,6 +1648,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 12
+  limb_offset: [-0.05, 0.0]
 - name: rung10/right/a
   kind: rung
   variant: a
@@ -1604,6 +1661,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 12
+  limb_offset: [-0.05, 0.0]
 - name: rung10/right/b
   kind: rung
   variant: b
@@ -1616,6 +1674,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 12
+  limb_offset: [-0.05, 0.0]
 - name: rung10/right/c
   kind: rung
   variant: c
@@ -1628,6 +1687,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 12
+  limb_offset: [-0.05, 0.0]
 - name: rung10/left_hand/h
   kind: rung
   variant: h
@@ -1712,6 +1772,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 13
+  limb_offset: [-0.05, 0.0]
 - name: rung11/left/b
   kind: rung
   variant: b
@@ -1724,6 +1785,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 13
+  limb_offset: [-0.05, 0.0]
 - name: rung11/left/c
   kind: rung
   variant: c
@@ -1736,6 +1798,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 13
+  limb_offset: [-0.05, 0.0]
 - name: rung11/right/a
   kind: rung
   variant: a
@@ -1748,6 +1811,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 13
+  limb_offset: [-0.05, 0.0]
 - name: rung11/right/b
   kind: rung
   variant: b
@@ -1760,6 +1824,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 13
+  limb_offset: [-0.05, 0.0]
 - name: rung11/right/c
   kind: rung
   variant: c
@@ -1772,6 +1837,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 13
+  limb_offset: [-0.05, 0.0]
 - name: rung11/left_hand/h
   kind: rung
   variant: h
@@ -1856,6 +1922,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 14
+  limb_offset: [-0.05, 0.0]
 - name: rung12/left/b
   kind: rung
   variant: b
@@ -1868,6 +1935,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 14
+  limb_offset: [-0.05, 0.0]
 - name: rung12/left/c
   kind: rung
   variant: c
@@ -1880,6 +1948,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 14
+  limb_offset: [-0.05, 0.0]
 - name: rung12/right/a
   kind: rung
   variant: a
@@ -1892,6 +1961,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 14
+  limb_offset: [-0.05, 0.0]
 - name: rung12/right/b
   kind: rung
   variant: b
@@ -1904,6 +1974,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 14
+  limb_offset: [-0.05, 0.0]
 - name: rung12/right/c
   kind: rung
   variant: c
@@ -1916,6 +1987,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 14
+  limb_offset: [-0.05, 0.0]
 - name: rung12/left_hand/h
   kind: rung
   variant: h
@@ -2000,6 +2072,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 15
+  limb_offset: [-0.05, 0.0]
 - name: rung13/left/b
   kind: rung
   variant: b
@@ -2012,6 +2085,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 15
+  limb_offset: [-0.05, 0.0]
 - name: rung13/left/c
   kind: rung
   variant: c
@@ -2024,6 +2098,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 15
+  limb_offset: [-0.05, 0.0]
 - name: rung13/right/a
   kind: rung
   variant: a
@@ -2036,6 +2111,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 15
+  limb_offset: [-0.05, 0.0]
 - name: rung13/right/b
   kind: rung
   variant: b
@@ -2048,6 +2124,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 15
+  limb_offset: [-0.05, 0.0]
 - name: rung13/right/c
   kind: rung
   variant: c
@@ -2060,6 +2137,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 15
+  limb_offset: [-0.05, 0.0]
 - name: rung13/left_hand/h
   kind: rung
   variant: h
@@ -2144,6 +2222,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 16
+  limb_offset: [-0.05, 0.0]
 - name: rung14/left/b
   kind: rung
   variant: b
@@ -2156,6 +2235,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 16
+  limb_offset: [-0.05, 0.0]
 - name: rung14/left/c
   kind: rung
   variant: c
@@ -2168,6 +2248,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 16
+  limb_offset: [-0.05, 0.0]
 - name: rung14/right/a
   kind: rung
   variant: a
@@ -2180,6 +2261,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 16
+  limb_offset: [-0.05, 0.0]
 - name: rung14/right/b
   kind: rung
   variant: b
@@ -2192,6 +2274,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 16
+  limb_offset: [-0.05, 0.0]
 - name: rung14/right/c
   kind: rung
   variant: c
@@ -2204,6 +2287,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 16
+  limb_offset: [-0.05, 0.0]
 - name: rung14/left_hand/h
   kind: rung
   variant: h
@@ -2288,6 +2372,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 17
+  limb_offset: [-0.05, 0.0]
 - name: rung15/left/b
   kind: rung
   variant: b
@@ -2300,6 +2385,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 17
+  limb_offset: [-0.05, 0.0]
 - name: rung15/left/c
   kind: rung
   variant: c
@@ -2312,6 +2398,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 17
+  limb_offset: [-0.05, 0.0]
 - name: rung15/right/a
   kind: rung
   variant: a
@@ -2324,6 +2411,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 17
+  limb_offset: [-0.05, 0.0]
 - name: rung15/right/b
   kind: rung
   variant: b
@@ -2336,6 +2424,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 17
+  limb_offset: [-0.05, 0.0]
 - name: rung15/right/c
   kind: rung
   variant: c
@@ -2348,6 +2437,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 17
+  limb_offset: [-0.05, 0.0]
 - name: rung15/left_hand/h
   kind: rung
   variant: h
@@ -2432,6 +2522,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 18
+  limb_offset: [-0.05, 0.0]
 - name: rung16/left/b
   kind: rung
   variant: b
@@ -2444,6 +2535,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 18
+  limb_offset: [-0.05, 0.0]
 - name: rung16/left/c
   kind: rung
   variant: c
@@ -2456,6 +2548,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 18
+  limb_offset: [-0.05, 0.0]
 - name: rung16/right/a
   kind: rung
   variant: a
@@ -2468,6 +2561,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 18
+  limb_offset: [-0.05, 0.0]
 - name: rung16/right/b
   kind: rung
   variant: b
@@ -2480,6 +2574,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 18
+  limb_offset: [-0.05, 0.0]
 - name: rung16/right/c
   kind: rung
   variant: c
@@ -2492,6 +2587,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 18
+  limb_offset: [-0.05, 0.0]
 - name: rung16/left_hand/h
   kind: rung
   variant: h
@@ -2576,6 +2672,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 19
+  limb_offset: [-0.05, 0.0]
 - name: rung17/left/b
   kind: rung
   variant: b
@@ -2588,6 +2685,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 19
+  limb_offset: [-0.05, 0.0]
 - name: rung17/left/c
   kind: rung
   variant: c
@@ -2600,6 +2698,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 19
+  limb_offset: [-0.05, 0.0]
 - name: rung17/right/a
   kind: rung
   variant: a
@@ -2612,6 +2711,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 19
+  limb_offset: [-0.05, 0.0]
 - name: rung17/right/b
   kind: rung
   variant: b
@@ -2624,6 +2724,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 19
+  limb_offset: [-0.05, 0.0]
 - name: rung17/right/c
   kind: rung
   variant: c
@@ -2636,6 +2737,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 19
+  limb_offset: [-0.05, 0.0]
 - name: rung17/left_hand/h
   kind: rung
   variant: h
@@ -2720,6 +2822,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 20
+  limb_offset: [-0.05, 0.0]
 - name: rung18/left/b
   kind: rung
   variant: b
@@ -2732,6 +2835,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 20
+  limb_offset: [-0.05, 0.0]
 - name: rung18/left/c
   kind: rung
   variant: c
@@ -2744,6 +2848,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 20
+  limb_offset: [-0.05, 0.0]
 - name: rung18/right/a
   kind: rung
   variant: a
@@ -2756,6 +2861,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 20
+  limb_offset: [-0.05, 0.0]
 - name: rung18/right/b
   kind: rung
   variant: b
@@ -2768,6 +2874,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 20
+  limb_offset: [-0.05, 0.0]
 - name: rung18/right/c
   kind: rung
   variant: c
@@ -2780,6 +2887,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 20
+  limb_offset: [-0.05, 0.0]
 - name: rung18/left_hand/h
   kind: rung
   variant: h
@@ -2864,6 +2972,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 21
+  limb_offset: [-0.05, 0.0]
 - name: rung19/left/b
   kind: rung
   variant: b
@@ -2876,6 +2985,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 21
+  limb_offset: [-0.05, 0.0]
 - name: rung19/left/c
   kind: rung
   variant: c
@@ -2888,6 +2998,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 21
+  limb_offset: [-0.05, 0.0]
 - name: rung19/right/a
   kind: rung
   variant: a
@@ -2900,6 +3011,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 21
+  limb_offset: [-0.05, 0.0]
 - name: rung19/right/b
   kind: rung
   variant: b
@@ -2912,6 +3024,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 21
+  limb_offset: [-0.05, 0.0]
 - name: rung19/right/c
   kind: rung
   variant: c
@@ -2924,6 +3037,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 21
+  limb_offset: [-0.05, 0.0]
 - name: rung19/left_hand/h
   kind: rung
   variant: h
@@ -3008,6 +3122,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 22
+  limb_offset: [-0.05, 0.0]
 - name: rung20/left/b
   kind: rung
   variant: b
@@ -3020,6 +3135,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 22
+  limb_offset: [-0.05, 0.0]
 - name: rung20/left/c
   kind: rung
   variant: c
@@ -3032,6 +3148,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 22
+  limb_offset: [-0.05, 0.0]
 - name: rung20/right/a
   kind: rung
   variant: a
@@ -3044,6 +3161,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 22
+  limb_offset: [-0.05, 0.0]
 - name: rung20/right/b
   kind: rung
   variant: b
@@ -3056,6 +3174,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 22
+  limb_offset: [-0.05, 0.0]
 - name: rung20/right/c
   kind: rung
   variant: c
@@ -3068,6 +3187,7 @@ candidates:
   half_extents: [0.02, 0.08]
   limits: foot
   body: 22
+  limb_offset: [-0.05, 0.0]
 - name: rung20/left_hand/h
   kind: rung
   variant: h

@@ -168,3 +168,25 @@ def test_failure_raises_with_the_last_configuration():
     assert info.value.q.shape == (robot.model.nq,)
     assert info.value.errors["com"] > 0.1
     assert "left_foot.position" in info.value.errors
+
+
+def test_a_set_back_sole_touches_the_rung_under_its_cop_region():
+    """_touched_bodies samples the CoP region: a sole centred 5 cm behind a rung (the rung
+    under the ball of the foot, l_x 5 cm) touches it; 8 cm behind it does not."""
+    from planner.contact import TFMLimits
+    from planner.geometry import Cylinder
+    from planner.ik import _touched_bodies
+
+    robot = load_robot("talos")
+    rung = Cylinder(
+        radius=0.02,
+        length=0.5,
+        position=(0.45, 0.0, 0.2),
+        rotation=rotation_about("x", -np.pi / 2),
+        name="rung",
+    )
+    checker = CollisionChecker(robot, [rung])
+    lim = TFMLimits(l_x=0.05, l_y=0.05)
+    for back, touched in ((0.0, True), (0.05, True), (0.08, False)):
+        c = ContactState("right_foot", (0.45 - back, -0.1, 0.22), np.eye(3), lim)
+        assert ("right_foot" in _touched_bodies(checker, [c], 0.01)) is touched, back

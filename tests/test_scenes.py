@@ -12,7 +12,7 @@ import pytest
 import yaml
 
 import scenes
-from planner.exceptions import LimbNotFound, SceneError
+from planner.exceptions import InvalidInput, LimbNotFound, SceneError
 from planner.geometry import Box, Cylinder
 from planner.robot import LIMBS
 from scenes import SCENES, Scene, load_named, load_scene, make_scene, save_scene
@@ -256,6 +256,33 @@ def test_vertical_ladder_every_rung_has_three_foot_variants(vladder):
             assert b.normal[0] < 0 < c.normal[0]  # the robot is on the -x side
             assert abs(b.normal[1]) < 1e-12 and abs(c.normal[1]) < 1e-12
             assert a.limbs == (f"{side}_foot",)
+
+
+def test_vertical_ladder_footholds_put_the_rung_under_the_ball_of_the_foot(vladder):
+    """Foothold contact points lie on the rung; the sole centre (limb_position) sits
+    foot_setback behind it along contact x (toward the robot), in the plane tangent to the
+    rung, so the rung line is inside the CoP region (l_x) and the contact state uses it."""
+    from planner.contact import contact_from_candidate
+
+    setback = vladder.params["foot_setback"]
+    assert 0 < setback <= vladder.candidate("rung1/left/a").limits.l_x
+    for v in "abc":
+        c = vladder.candidate(f"rung3/right/{v}")
+        np.testing.assert_allclose(c.limb_offset, [-setback, 0.0])
+        d = c.limb_position - c.position
+        assert np.linalg.norm(d) == pytest.approx(setback)
+        assert d @ c.normal == pytest.approx(0.0, abs=1e-12)  # in the tangent plane
+        assert d[0] < 0  # toward the robot (-x)
+        cs = contact_from_candidate("right_foot", c, 90.0)
+        np.testing.assert_allclose(cs.position, c.limb_position)
+    hand = vladder.candidate("rung3/right_hand/h")
+    np.testing.assert_allclose(hand.limb_position, hand.position)
+
+
+def test_vertical_ladder_rejects_a_setback_beyond_the_cop_region():
+    """The rung must stay under the CoP region: foot_setback <= contact_half_size."""
+    with pytest.raises(InvalidInput, match="foot_setback"):
+        make_scene("vertical_ladder", foot_setback=0.06)
 
 
 def test_vertical_ladder_hand_grasps_on_rungs(vladder):
