@@ -7,15 +7,18 @@ wall 1.5 m: 160 / 456 s; the paper gives no figure for the car entry). Failures 
 as they are.
 
 Run: ``.venv/bin/python bench/bench_planner.py [--rock-seeds 3] [--max-time 300]
-[--torque-scale X]`` (``--torque-scale`` overrides every scene's tau_max factor).
+[--torque-scale X] [--reach-factor F] [--opt-iterations N --opt-patience P]
+[--max-backtracks B] [--max-states S]`` (``--torque-scale`` overrides every scene's tau_max
+factor; the others override the selector's reach filter and the sequencer's budgets).
 """
 
 from __future__ import annotations
 
 import argparse
+from dataclasses import replace
 
 from planner.robot import load_robot
-from planner.sequencer import SequencerConfig, plan
+from planner.sequencer import SequencerConfig, default_selector, plan
 from scenes import make_scene
 
 #: The paper's (states, seconds) per scene.
@@ -27,11 +30,20 @@ PAPER = {
 }
 
 
-def run(name: str, params: dict, torque_scale: float | None, cfg: SequencerConfig) -> dict:
+def run(
+    name: str,
+    params: dict,
+    torque_scale: float | None,
+    cfg: SequencerConfig,
+    reach_factor: float | None = None,
+) -> dict:
     """Plan one scene; returns the table row."""
     scene = make_scene(name, **params)
     ts = torque_scale if torque_scale is not None else scene.planner.get("torque_scale", 0.4)
-    res = plan(scene, load_robot("talos", ts), config=cfg)
+    selector = None
+    if reach_factor is not None:
+        selector = replace(default_selector(scene, cfg), reach_factor=reach_factor)
+    res = plan(scene, load_robot("talos", ts), selector=selector, config=cfg)
     st = res.stats
     paper = PAPER.get(name)
     return {
@@ -59,8 +71,23 @@ def main(argv=None) -> None:
     ap.add_argument("--max-time", type=float, default=300.0, help="budget per scene [s]")
     ap.add_argument("--torque-scale", type=float, default=None)
     ap.add_argument("--scenes", nargs="*", default=list(PAPER))
+    ap.add_argument("--reach-factor", type=float, default=None, help="selector reach filter")
+    ap.add_argument("--opt-iterations", type=int, default=None, help="Algorithm 1 loop limit")
+    ap.add_argument("--opt-patience", type=int, default=None)
+    ap.add_argument("--max-backtracks", type=int, default=None)
+    ap.add_argument("--max-states", type=int, default=None)
     args = ap.parse_args(argv)
     cfg = SequencerConfig(max_time=args.max_time)
+    oc = {
+        k: v
+        for k, v in (("max_iterations", args.opt_iterations), ("patience", args.opt_patience))
+        if v is not None
+    }
+    if oc:
+        cfg = replace(cfg, optimizer=replace(cfg.optimizer, **oc))
+    for k in ("max_backtracks", "max_states"):
+        if getattr(args, k) is not None:
+            cfg = replace(cfg, **{k: getattr(args, k)})
     runs = []
     for name in args.scenes:
         if name == "rock_wall":
@@ -69,7 +96,7 @@ def main(argv=None) -> None:
             runs.append((name, {}))
     rows = []
     for name, params in runs:
-        row = run(name, params, args.torque_scale, cfg)
+        row = run(name, params, args.torque_scale, cfg, args.reach_factor)
         rows.append(row)
         print(
             f"{row['scene']:<18} tau x{row['tau_scale']:<4} ok={row['success']!s:<5} "

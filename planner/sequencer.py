@@ -37,6 +37,7 @@ the same contacts as the IK.
 
 from __future__ import annotations
 
+import functools
 import logging
 import time
 from collections.abc import Sequence
@@ -93,6 +94,10 @@ class SequencerConfig:
             reach's CoM loop when it lowers the merit.
         torque_weight, torque_trust_region, torque_iterations: that task's weight [-], the
             IK's trust region with it [rad or m] and its iteration cap.
+        approach_clearance: candidates whose outward normal is blocked by a scene body within
+            this distance [m] of the contact point (the limb's distal links sit there) are
+            not offered to the selector (0: off). On the rock wall, faces under or behind
+            other rocks: the reach IK ended with the arm 5-15 cm inside rocks.
     """
 
     optimizer: OptimizerConfig = field(default_factory=lambda: OptimizerConfig(max_iterations=20))
@@ -113,6 +118,7 @@ class SequencerConfig:
     torque_weight: float = 0.1
     torque_trust_region: float = 0.05
     torque_iterations: int = 80
+    approach_clearance: float = 0.1
 
 
 def sequencer_config_from_dict(data: dict) -> SequencerConfig:
@@ -565,7 +571,26 @@ class _Sequencer:
             scene_name=self.scene.name,
             session=self.session,
         )
-        return list(self.selector.rank(state, limb, self.scene.candidates_for(limb), ctx))
+        cands = [c for c in self.scene.candidates_for(limb) if c.name not in self.occluded]
+        return list(self.selector.rank(state, limb, cands, ctx))
+
+    @functools.cached_property
+    def occluded(self) -> frozenset[str]:
+        """Names of the candidates whose approach along the normal is blocked: a point at
+        1/4 .. 4/4 of ``approach_clearance`` out of the contact point lies inside a body."""
+        a = self.cfg.approach_clearance
+        cands = self.scene.candidates
+        if a <= 0 or not cands:
+            return frozenset()
+        t = a * np.arange(1, 5) / 4
+        pos = np.array([c.position for c in cands])
+        nrm = np.array([c.normal for c in cands])
+        pts = (pos[:, None, :] + t[None, :, None] * nrm[:, None, :]).reshape(-1, 3)
+        inside = np.zeros(len(pts), bool)
+        for body in self.bodies:
+            inside |= body.signed_distance(pts)[0] < 0.0
+        hit = inside.reshape(len(cands), len(t)).any(axis=1)
+        return frozenset(c.name for c, h in zip(cands, hit, strict=True) if h)
 
     def keep_deepest(self, frames: list[_Frame]) -> None:
         """Remember the deepest committed sequence (the partial plan on failure)."""
