@@ -218,3 +218,39 @@ def test_car_entry_puts_both_feet_on_the_car_floor(car_run):
         assert chk.ok() and s.feasible, (s, chk)
         ignore = _touched_bodies(checker, s.contacts, 0.01)
         assert checker.min_clearance(s.q, ignore).value >= -1.5e-3, s
+
+
+@pytest.fixture(scope="module")
+def vladder_run() -> tuple[Scene, PlanResult]:
+    """The vertical ladder at tau_max = 1.0 x URDF effort, 60 states (about 15 s), with the
+    selector's reach filter at 0.9 x the limb length (at 1.1 the first hand takes rung 10, 2 m
+    up, and no foot lifts) and Algorithm 1 at 60 iterations, patience 10 (at 20 / 3 the CoM
+    stops 0.38 m behind the rungs and the single-foot removes exceed the foot's F_cst).
+
+    Measured (200 backtracks, 240 s): the feet step onto rungs 1-3 (variant b), but removing
+    the last floor foot exceeds Talos' elbow / wrist limits (17.9 / 6.6 N m), so the climb
+    does not reach the goal; this checks the partial plan."""
+    from planner.optimizer import OptimizerConfig
+    from planner.selector import GreedySelector
+
+    scene = make_scene("vertical_ladder")
+    cfg = SequencerConfig(max_states=60, optimizer=OptimizerConfig(max_iterations=60, patience=10))
+    selector = GreedySelector(alpha=1.4, beta=1.0, gamma=1.0, reach_factor=0.9)
+    return scene, plan(scene, load_robot("talos", 1.0), selector=selector, config=cfg)
+
+
+def test_vertical_ladder_feet_step_onto_rungs_with_the_ball_of_the_foot(vladder_run):
+    """Both hands grasp rungs and a foot reaches a rung foothold (sole centre set back, the
+    rung under the CoP region); every state passes check_state and keeps clear of the ladder
+    and of itself (IK tolerance 1 mm)."""
+    scene, res = vladder_run
+    p = res.plan if res.success else res.partial
+    assert p is not None, res.reason
+    feet = {t.candidate for t in res.stats.transitions if t.limb.endswith("foot")}
+    assert any(scene.candidate(n).kind == "rung" for n in feet), res.stats.transitions
+    checker = collision_checker(p.robot, tuple(scene.bodies))
+    for s in p.states:
+        chk = check_state(p.robot, s.q, s.contacts, s.wrenches, s.tau)
+        assert chk.ok() and s.feasible, (s, chk)
+        ignore = _touched_bodies(checker, s.contacts, 0.01)
+        assert checker.min_clearance(s.q, ignore).value >= -1.5e-3, s
