@@ -571,8 +571,11 @@ class _Sequencer:
             scene_name=self.scene.name,
             session=self.session,
         )
-        cands = [c for c in self.scene.candidates_for(limb) if c.name not in self.occluded]
-        return list(self.selector.rank(state, limb, cands, ctx))
+        return list(self.selector.rank(state, limb, self.candidates_for(limb), ctx))
+
+    def candidates_for(self, limb: str) -> list:
+        """The scene's candidates of ``limb`` the selector is offered (occluded ones dropped)."""
+        return [c for c in self.scene.candidates_for(limb) if c.name not in self.occluded]
 
     @functools.cached_property
     def occluded(self) -> frozenset[str]:
@@ -776,6 +779,11 @@ class PlannerSession:
     @property
     def target_direction(self) -> np.ndarray:
         return np.array(self._seq.d)
+
+    def candidates_for(self, limb: str) -> list:
+        """The candidates of ``limb`` that the selector is offered: the scene's, without those
+        whose approach along the normal is blocked (``SequencerConfig.approach_clearance``)."""
+        return self._seq.candidates_for(limb)
 
     def goal_height(self) -> float | None:
         """The goal's CoM displacement along the target direction [m] (``None``: no height)."""

@@ -172,7 +172,7 @@ def test_learned_selector_observation_equals_the_env_observation(env, session_at
         session=s,
     )
     greedy = default_selector(s.scene, s.config)
-    ranked = greedy.rank(d.remove, d.limb, s.scene.candidates_for(d.limb), ctx)
+    ranked = greedy.rank(d.remove, d.limb, s.candidates_for(d.limb), ctx)
     mine = sel.observation(d.remove, d.limb, ranked, ctx)
     for key, value in obs.items():
         np.testing.assert_array_equal(mine[key], value, err_msg=key)
