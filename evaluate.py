@@ -42,11 +42,12 @@ import math
 import multiprocessing
 import os
 import sys
-import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
+
+from planner.atomic import atomic_write_text
 
 SELECTORS = ("greedy", "random", "learned-replace", "learned-seed")
 DEFAULT_POLICY = Path(__file__).resolve().parent / "agents" / "policies" / "rockwall_maskableppo"
@@ -184,12 +185,7 @@ def run_episode(job: tuple[str, int]) -> dict:
 
 # -- files --
 def _atomic_json(path: Path, data) -> None:
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
-    with os.fdopen(fd, "w") as f:
-        json.dump(data, f, indent=1, allow_nan=True)
-        f.write("\n")
-    os.chmod(tmp, 0o644)  # mkstemp creates 0600 files
-    os.replace(tmp, path)
+    atomic_write_text(path, json.dumps(data, indent=1, allow_nan=True) + "\n")
 
 
 def read_rows(path: Path) -> list[dict]:

@@ -45,13 +45,14 @@ import os
 import re
 import signal
 import sys
-import tempfile
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 import yaml
+
+from planner.atomic import atomic_write_text
 
 ALGOS = ("MaskablePPO", "PPO", "DQN")
 
@@ -255,14 +256,6 @@ def policy_metadata(args: Args, extra: dict | None = None) -> dict:
 
 
 # -- files --
-def atomic_write_text(path: Path, text: str) -> None:
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
-    with os.fdopen(fd, "w") as f:
-        f.write(text)
-    os.chmod(tmp, 0o644)  # mkstemp creates 0600 files
-    os.replace(tmp, path)
-
-
 def save_checkpoint(model, run_dir: Path, state: dict) -> Path:
     """``ckpt_<steps>.zip`` then ``last.json``, each via a temp file + rename; old zips removed."""
     ckpt_dir = run_dir / "checkpoints"

@@ -22,15 +22,15 @@ cloudpickle, which runs whatever code the file contains.
 from __future__ import annotations
 
 import json
-import os
 import pickle
-import tempfile
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import torch
 from gymnasium import spaces
+
+from planner.atomic import atomic_write
 
 FORMAT = "brlv-policy/1"
 ALGOS = ("MaskablePPO", "PPO", "DQN")
@@ -215,19 +215,6 @@ class LoadedPolicy:
         return np.asarray(int(np.random.default_rng().choice(len(p), p=p))), None
 
 
-def _atomic_write(path: Path, write) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
-    os.close(fd)
-    try:
-        write(tmp)
-        os.chmod(tmp, 0o644)  # mkstemp creates 0600 files
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-
-
 def save_policy(model, directory: str | Path, metadata: dict | None = None) -> Path:
     """Write ``model``'s policy (an SB3 algorithm or policy) as a policy directory, atomically.
 
@@ -260,9 +247,9 @@ def save_policy(model, directory: str | Path, metadata: dict | None = None) -> P
         **(metadata or {}),
     }
     state = {k: v.detach().cpu() for k, v in policy.state_dict().items()}
-    _atomic_write(directory / "policy.pth", lambda tmp: torch.save(state, tmp))
+    atomic_write(directory / "policy.pth", lambda tmp: torch.save(state, tmp))
     text = json.dumps(meta, indent=1) + "\n"
-    _atomic_write(directory / "policy.json", lambda tmp: Path(tmp).write_text(text))
+    atomic_write(directory / "policy.json", lambda tmp: Path(tmp).write_text(text))
     return directory
 
 

@@ -18,11 +18,12 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
+from planner.atomic import atomic_write_text
 from planner.contact import F_CST_SCALINGS, ContactState, contact_from_candidate
 from planner.exceptions import InvalidInput, PlannerError
 from planner.ik import solve_ik
 from planner.optimizer import OptimizerConfig, OptimizerResult, optimize_robot_state
-from planner.plan_io import Plan, atomic_write_text, save_plan
+from planner.plan_io import Plan, save_plan
 from planner.robot import available_robots, load_robot
 
 

@@ -16,7 +16,6 @@ from __future__ import annotations
 import json
 import math
 import os
-import tempfile
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -25,6 +24,7 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 
+from planner.atomic import atomic_write_text
 from planner.brlv import compute_brlv
 from planner.contact import ContactState, TFMLimits
 from planner.exceptions import InvalidInput, PlanFormatError, PlannerError
@@ -154,29 +154,6 @@ def _finite_json(obj: Any, where: str = "plan") -> None:
     elif isinstance(obj, list):
         for i, v in enumerate(obj):
             _finite_json(v, f"{where}[{i}]")
-
-
-def atomic_write_text(path: str | os.PathLike, text: str) -> Path:
-    """Write ``text`` to ``path`` atomically (temporary file in the same folder + rename).
-
-    A crash or a kill leaves either the old file or the new one, never a truncated file.
-    """
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
-    try:
-        mask = os.umask(0)
-        os.umask(mask)
-        os.chmod(tmp, path.stat().st_mode & 0o777 if path.exists() else 0o666 & ~mask)
-        with os.fdopen(fd, "w") as f:
-            f.write(text)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return path
 
 
 def save_plan(plan: Plan, path: str | os.PathLike) -> Path:

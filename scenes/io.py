@@ -14,12 +14,12 @@ The package ships one file per named scene (``scenes/<name>.yaml``, see
 from __future__ import annotations
 
 import os
-import tempfile
 from importlib import resources
 from pathlib import Path
 
 import yaml
 
+from planner.atomic import atomic_write_text
 from planner.exceptions import SceneError
 from scenes.generators import SCENES
 from scenes.scene import Scene
@@ -58,16 +58,6 @@ def load_scene(path: str | os.PathLike) -> Scene:
     return parse_scene(p.read_text(encoding="utf-8"), path=str(p))
 
 
-def _file_mode(path: Path) -> int:
-    """Permissions for ``path``: those of the existing file, else 0o666 minus the umask."""
-    try:
-        return path.stat().st_mode & 0o777
-    except FileNotFoundError:
-        umask = os.umask(0)
-        os.umask(umask)
-        return 0o666 & ~umask
-
-
 def save_scene(scene: Scene, path: str | os.PathLike) -> Path:
     """Validate ``scene`` and write it to ``path`` atomically; return the path.
 
@@ -77,20 +67,7 @@ def save_scene(scene: Scene, path: str | os.PathLike) -> Path:
     p = Path(path)
     scene.validate()
     text = dump_scene(scene)
-    fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=p.parent)
-    try:
-        os.chmod(tmp, _file_mode(p))
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, p)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except FileNotFoundError:
-            pass
-        raise
+    atomic_write_text(p, text)
     return p
 
 
