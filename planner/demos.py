@@ -9,7 +9,6 @@ the first tread -> suspend. ``brlv-first-step`` connects, times and executes it 
 from __future__ import annotations
 
 import argparse
-import itertools
 import json
 import sys
 from functools import cache
@@ -91,8 +90,9 @@ def first_step_main(argv=None) -> int:
     from rich.console import Console
     from rich.table import Table
 
-    from planner.connector import connect, plot_knee_torques, time_trajectory, timing_window
+    from planner.connector import plot_knee_torques, time_trajectory
     from planner.executor import Executor, ExecutorConfig, write_gif
+    from planner.playback import execute_states
     from planner.pybullet_world import Camera
 
     ap = argparse.ArgumentParser(prog="brlv-first-step", description=first_step_main.__doc__)
@@ -121,40 +121,38 @@ def first_step_main(argv=None) -> int:
         table.add_column(col)
     frames, report, ok = [], [], True
     with Executor(robot, scene.bodies, cfg) as ex:
-        for a, b in itertools.pairwise(states):
-            path = connect(robot, a, b, scene.bodies)
-            timing = timing_window(robot, path)
-            if timing.feasible:
-                duration = 0.5 * (timing.t_min + timing.t_max)
-            else:
-                duration = 2.0
-            rep = ex.execute(time_trajectory(robot, path, duration, dt=0.01))
+        for seg in execute_states(ex, robot, states, scene.bodies):
+            rep, timing = seg.report, seg.timing
+            ok &= seg.success
+            if rep is None:  # the path could not be built
+                table.add_row(f"{seg.start_phase} -> {seg.end_phase}", "-", "-", "-",
+                              f"no ({seg.reason})", "-", "-")  # fmt: skip
+                continue
             frames += list(rep.frames)
             slip = max(rep.max_slip.values(), default=0.0)
-            ok &= timing.feasible and rep.success
-            window = f"[{timing.t_min:.2f}, {timing.t_max:.2f}]" if timing.feasible else "none"
+            window = f"[{seg.window[0]:.2f}, {seg.window[1]:.2f}]" if seg.window else "none"
             table.add_row(
-                f"{a.phase} -> {b.phase}",
+                f"{seg.start_phase} -> {seg.end_phase}",
                 window,
                 f"{timing.limit_below or '-'} / {timing.limit_above or '-'}",
-                f"{duration:.2f}",
+                f"{seg.duration:.2f}",
                 "yes" if rep.success else f"no ({rep.reason})",
                 f"{slip * 1e3:.1f}",
                 f"{rep.peak_tau_ratio:.2f}",
             )
             report.append(
                 {
-                    "transition": f"{a.phase}->{b.phase}",
+                    "transition": f"{seg.start_phase}->{seg.end_phase}",
                     "window": [timing.t_min, timing.t_max],
-                    "duration": duration,
+                    "duration": seg.duration,
                     "execution": rep.to_dict(),
                 }
             )
-            if b.phase == "reach" and timing.feasible:  # Fig. 12 for the swing
-                durations = (0.5 * timing.t_min, duration, 1.5 * timing.t_max)
+            if seg.end_phase == "reach" and seg.window:  # Fig. 12 for the swing
+                durations = (0.5 * timing.t_min, seg.duration, 1.5 * timing.t_max)
                 plot_knee_torques(
                     robot,
-                    [time_trajectory(robot, path, d, dt=0.01) for d in durations],
+                    [time_trajectory(robot, seg.path, d, dt=0.01) for d in durations],
                     args.out / "timing.png",
                 )
     Console(width=120).print(table)

@@ -23,7 +23,13 @@ import itertools
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
-from planner.connector import connect, time_trajectory, timing_window
+from planner.connector import (
+    MotionPath,
+    TimingResult,
+    connect,
+    time_trajectory,
+    timing_window,
+)
 from planner.exceptions import PlannerError
 from planner.executor import ExecutionReport, Executor
 from planner.robot import Robot
@@ -43,6 +49,8 @@ class SegmentResult:
         reason: what failed ("" on success).
         planned_brlv: ``max |BRLV|`` of the start and end key poses [-].
         report: the executor's report (``None`` if the path could not be built).
+        path: the whole-body path (``None`` if it could not be built).
+        timing: the duration search on it (``None`` if the path could not be built).
     """
 
     start_phase: str
@@ -54,6 +62,8 @@ class SegmentResult:
     reason: str
     planned_brlv: tuple[float, float] = (0.0, 0.0)
     report: ExecutionReport | None = field(default=None, repr=False)
+    path: MotionPath | None = field(default=None, repr=False)
+    timing: TimingResult | None = field(default=None, repr=False)
 
     def to_dict(self) -> dict:
         """Plain data (the executor report without its time series)."""
@@ -106,8 +116,9 @@ def execute_segment(
     ok = window is not None and report.success
     reason = "" if ok else ("no feasible duration" if window is None else report.reason)
     return SegmentResult(
-        a.phase, b.phase, b.target_limb, window, duration, ok, reason, planned, report
-    )
+        a.phase, b.phase, b.target_limb, window, duration, ok, reason, planned, report, path,
+        timing,
+    )  # fmt: skip
 
 
 def execute_states(
