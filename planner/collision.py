@@ -4,7 +4,11 @@ Each collision geometry of the robot's URDF (meshes loaded through Pinocchio) is
 convex hull (qhull, through coal), URDF primitives are kept as they are; scene bodies become
 coal boxes and cylinders. Distances are exact for these convex shapes (coal's GJK) and signed:
 negative when two shapes overlap (EPA penetration depth). Pairs are pre-filtered with bounding
-spheres, so only nearby pairs cost a GJK call (~2 us each).
+spheres, so only nearby pairs cost a GJK call (~2 us each). The shapes and bodies sit in one
+Pinocchio ``GeometryModel``: their world placements are updated in C++
+(``pin.updateGeometryPlacements``) and passed to ``coal.distance`` as they are. (Not
+``pin.computeDistance``: its per-pair functor warm-starts GJK from the pair's previous call, so
+its distances depend on the call history, by up to GJK's tolerance, ~1e-6 m.)
 
 For a pair with witness points ``p1`` (on the robot link) and ``p2`` and unit normal ``n`` from
 shape 1 to shape 2 (world frame), the distance changes under a configuration step ``dq``
@@ -209,6 +213,55 @@ def _transforms(shp: RobotShapes, data) -> list:
     return out
 
 
+def _geometry_model(shp: RobotShapes, bodies: Sequence) -> pin.GeometryModel:
+    """One Pinocchio geometry model with the robot's shapes, then the scene bodies.
+
+    Geometry ``i < S`` is robot shape ``i`` (on its joint), geometry ``S + k`` scene body ``k``
+    (on the universe, at the body's pose). No collision pairs: only the placements are used.
+    """
+    gm = pin.GeometryModel()
+    for i, (shape, j, M) in enumerate(zip(shp.shapes, shp.joints, shp.placements, strict=True)):
+        gm.addGeometryObject(pin.GeometryObject(f"shape_{i}", int(j), M, shape))
+    for k, b in enumerate(bodies):
+        M = pin.SE3(np.asarray(b.rotation, dtype=float), np.asarray(b.position, dtype=float))
+        gm.addGeometryObject(pin.GeometryObject(f"body_{k}", 0, M, body_shape(b)))
+    return gm
+
+
+def _support_columns(model) -> np.ndarray:
+    """Boolean (njoints, nv): the velocity columns of the joints supporting each joint."""
+    out = np.zeros((model.njoints, model.nv), dtype=bool)
+    for j in range(1, model.njoints):
+        for k in model.supports[j]:
+            if k > 0:
+                jk = model.joints[k]
+                out[j, jk.idx_v : jk.idx_v + jk.nv] = True
+    return out
+
+
+class _Pairs(NamedTuple):
+    """Nearby pairs as arrays (see :meth:`CollisionChecker.pairs`), ``A`` pairs."""
+
+    a: np.ndarray  # shape index (A,)
+    b: np.ndarray  # body index or second shape index (A,)
+    is_self: np.ndarray  # (A,) bool
+    dist: np.ndarray  # signed distance [m] (A,)
+    p1: np.ndarray  # witness point on a [m], world, (A, 3)
+    p2: np.ndarray  # witness point on b [m], world, (A, 3)
+    n: np.ndarray  # unit normal from a to b, world, (A, 3)
+
+
+def _cross(u: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """Row-wise cross product of two (A, 3) arrays (np.cross without its overhead)."""
+    return np.column_stack(
+        [
+            u[:, 1] * v[:, 2] - u[:, 2] * v[:, 1],
+            u[:, 2] * v[:, 0] - u[:, 0] * v[:, 2],
+            u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0],
+        ]
+    )
+
+
 def body_shape(b):
     """The coal shape of a scene body (box or cylinder), in the body's frame."""
     if isinstance(b, Box):
@@ -241,6 +294,15 @@ class CollisionChecker:
         self._bpos = np.array([b.position for b in self.bodies]).reshape(-1, 3)
         self._brad = np.array([b.bounding_radius for b in self.bodies])
         self._req = distance_request()
+        self._geom_model = _geometry_model(self.shapes, self.bodies)
+        self._geom_data = self._geom_model.createData()
+        self._geoms = (*self.shapes.shapes, *self._bshapes)  # geometry index -> coal shape
+        self._res = coal.DistanceResult()
+        joints = self.shapes.joints
+        self._joint_ids, self._shape_joint = np.unique(joints, return_inverse=True)
+        self._joint_ids = [int(j) for j in self._joint_ids]
+        self._support = _support_columns(self.model)
+        self._mask_cache: dict = {}
         self._data = self.model.createData()
         self.work_data = self.model.createData()
         # temporal coherence: lower bounds [m] on every pair's distance, kept valid by
@@ -256,31 +318,48 @@ class CollisionChecker:
         return self.shapes.self_pairs_skipped
 
     def _mask(self, ignore_limbs: IgnoreLimbs) -> np.ndarray:
-        """Boolean (S, B): environment pairs left out."""
-        mask = np.zeros((len(self.shapes.shapes), len(self.bodies)), dtype=bool)
+        """Boolean (S, B): environment pairs left out (cached per distinct argument)."""
         if not ignore_limbs:
+            return np.zeros((len(self.shapes.shapes), len(self.bodies)), dtype=bool)
+        if isinstance(ignore_limbs, Mapping):
+            items = tuple((lb, tuple(int(i) for i in idx)) for lb, idx in ignore_limbs.items())
+        else:
+            items = tuple((lb, tuple(range(len(self.bodies)))) for lb in ignore_limbs)
+        mask = self._mask_cache.get(items)
+        if mask is not None:
             return mask
-        items = (
-            ignore_limbs.items()
-            if isinstance(ignore_limbs, Mapping)
-            else ((lb, range(len(self.bodies))) for lb in ignore_limbs)
-        )
+        mask = np.zeros((len(self.shapes.shapes), len(self.bodies)), dtype=bool)
         for limb, idx in items:
             self.robot.limb(limb)  # raises LimbNotFound
             mask[np.ix_(self.shapes.distal[limb], list(idx))] = True
+        mask.setflags(write=False)
+        if len(self._mask_cache) > 64:
+            self._mask_cache.clear()
+        self._mask_cache[items] = mask
         return mask
 
-    def _world_centres(self, data) -> np.ndarray:
-        s = self.shapes
-        return np.array([data.oMi[int(j)].act(c) for j, c in zip(s.joints, s.centres, strict=True)])
+    def _joint_frames(self, data) -> tuple[np.ndarray, np.ndarray]:
+        """Rotation (S, 3, 3) and bounding-sphere centre [m] (S, 3) of each shape's joint and
+        shape, world frame (one read of ``data.oMi`` per joint carrying shapes)."""
+        H = np.array([data.oMi[j].homogeneous for j in self._joint_ids])[self._shape_joint]
+        R = H[:, :3, :3]
+        c = np.einsum("sij,sj->si", R, self.shapes.centres) + H[:, :3, 3]
+        return R, c
 
-    def _update_bounds(self, c: np.ndarray, data) -> None:
+    def _world_centres(self, data) -> np.ndarray:
+        """Bounding-sphere centres [m] of the shapes, world frame, (S, 3)."""
+        return self._joint_frames(data)[1]
+
+    def _update_bounds(self, c: np.ndarray, R: np.ndarray) -> None:
         """Lower the distance bounds by the largest motion of each shape since the last call.
 
         A point within ``radius`` of a shape's bounding centre moves by at most
         ``|delta centre| + angle * radius`` when the shape turns by ``angle`` [rad].
+
+        Args:
+            c: bounding-sphere centres [m], world, (S, 3).
+            R: rotations of the shapes' joints, world, (S, 3, 3).
         """
-        R = np.array([data.oMi[int(j)].rotation for j in self.shapes.joints])
         if self._prev is not None:
             c0, R0 = self._prev
             cos = (np.einsum("sij,sij->s", R0, R) - 1.0) / 2.0
@@ -291,6 +370,72 @@ class CollisionChecker:
                 pairs = self.shapes.self_pairs
                 self._self_lb -= motion[pairs[:, 0]] + motion[pairs[:, 1]]
         self._prev = (c, R)
+
+    def _nearby(
+        self,
+        data,
+        ignore_limbs: IgnoreLimbs,
+        activation: float,
+        self_collision: bool,
+    ) -> _Pairs:
+        """The pairs of :meth:`pairs` as arrays, in the same order (environment, then self)."""
+        s = self.shapes
+        R, c = self._joint_frames(data)
+        self._update_bounds(c, R)
+        env_idx = np.zeros((0, 2), dtype=int)
+        self_idx = np.zeros(0, dtype=int)
+        if self.bodies:
+            gap = (
+                np.linalg.norm(c[:, None] - self._bpos[None], axis=2)
+                - s.radii[:, None]
+                - self._brad[None]
+            )
+            env_lb = np.maximum(self._env_lb, gap)
+            self._env_lb = env_lb
+            near = env_lb < activation
+            if ignore_limbs:
+                near &= ~self._mask(ignore_limbs)
+            env_idx = np.argwhere(near)
+        if self_collision and len(s.self_pairs):
+            i, k = s.self_pairs[:, 0], s.self_pairs[:, 1]
+            gap = np.linalg.norm(c[i] - c[k], axis=1) - s.radii[i] - s.radii[k]
+            self_lb = np.maximum(self._self_lb, gap)
+            self._self_lb = self_lb
+            self_idx = np.flatnonzero(self_lb < activation)
+        n_env = len(env_idx)
+        pair_a = np.concatenate([env_idx[:, 0], s.self_pairs[self_idx, 0]])
+        pair_b = np.concatenate([env_idx[:, 1], s.self_pairs[self_idx, 1]])
+        n_pairs = len(pair_a)
+        if n_pairs:
+            pin.updateGeometryPlacements(self.model, data, self._geom_model, self._geom_data)
+        # geometry index of the second shape: body k is geometry S + k
+        geom_b = np.where(np.arange(n_pairs) < n_env, pair_b + len(s.shapes), pair_b)
+        dist = np.empty(n_pairs)
+        kept, p1, p2, n = [], [], [], []
+        geoms, oMg, req, res = self._geoms, self._geom_data.oMg, self._req, self._res
+        for k, (ga, gb) in enumerate(zip(pair_a.tolist(), geom_b.tolist(), strict=True)):
+            res.clear()
+            d = dist[k] = coal.distance(geoms[ga], oMg[ga], geoms[gb], oMg[gb], req, res)
+            if d < activation:
+                kept.append(k)
+                p1.append(np.array(res.getNearestPoint1()))  # copies: res is reused
+                p2.append(np.array(res.getNearestPoint2()))
+                n.append(np.array(res.normal))
+        self.gjk_calls += n_pairs
+        if n_env:
+            self._env_lb[env_idx[:, 0], env_idx[:, 1]] = dist[:n_env]
+        if len(self_idx):
+            self._self_lb[self_idx] = dist[n_env:]
+        kept = np.array(kept, dtype=int)
+        return _Pairs(
+            pair_a[kept],
+            pair_b[kept],
+            kept >= n_env,
+            dist[kept],
+            np.array(p1).reshape(-1, 3),
+            np.array(p2).reshape(-1, 3),
+            np.array(n).reshape(-1, 3),
+        )
 
     def pairs(
         self,
@@ -306,75 +451,11 @@ class CollisionChecker:
         points [m] on ``a``/``b``; ``n`` the unit normal from ``a`` to ``b``. Pairs whose
         bounding spheres are farther apart than ``activation`` [m] are not computed.
         """
-        s = self.shapes
-        c = self._world_centres(data)
-        self._update_bounds(c, data)
-        tf: dict[int, coal.Transform3s] = {}
-
-        def transform(i: int) -> coal.Transform3s:
-            t = tf.get(i)
-            if t is None:
-                oM = data.oMi[int(s.joints[i])] * s.placements[i]
-                t = tf[i] = coal.Transform3s(oM.rotation, oM.translation)
-            return t
-
-        out = []
-        res = coal.DistanceResult()
-        req = self._req
-        if self.bodies:
-            gap = (
-                np.linalg.norm(c[:, None] - self._bpos[None], axis=2)
-                - s.radii[:, None]
-                - self._brad[None]
-            )
-            lb = np.maximum(self._env_lb, gap)
-            self._env_lb = lb
-            near = lb < activation
-            if ignore_limbs:
-                near &= ~self._mask(ignore_limbs)
-            for a, b in zip(*np.nonzero(near), strict=True):
-                res.clear()
-                d = coal.distance(
-                    s.shapes[a], transform(a), self._bshapes[b], self._btf[b], req, res
-                )
-                self.gjk_calls += 1
-                lb[a, b] = d
-                if d < activation:
-                    out.append(
-                        (
-                            int(a),
-                            int(b),
-                            False,
-                            float(d),
-                            np.array(res.getNearestPoint1()),
-                            np.array(res.getNearestPoint2()),
-                            np.array(res.normal),
-                        )
-                    )
-        if self_collision and len(s.self_pairs):
-            i, k = s.self_pairs[:, 0], s.self_pairs[:, 1]
-            gap = np.linalg.norm(c[i] - c[k], axis=1) - s.radii[i] - s.radii[k]
-            lb = np.maximum(self._self_lb, gap)
-            self._self_lb = lb
-            for p in np.flatnonzero(lb < activation):
-                a, b = int(i[p]), int(k[p])
-                res.clear()
-                d = coal.distance(s.shapes[a], transform(a), s.shapes[b], transform(b), req, res)
-                self.gjk_calls += 1
-                lb[p] = d
-                if d < activation:
-                    out.append(
-                        (
-                            a,
-                            b,
-                            True,
-                            float(d),
-                            np.array(res.getNearestPoint1()),
-                            np.array(res.getNearestPoint2()),
-                            np.array(res.normal),
-                        )
-                    )
-        return out
+        f = self._nearby(data, ignore_limbs, activation, self_collision)
+        return [
+            (int(a), int(b), bool(is_self), float(d), p1, p2, n)
+            for a, b, is_self, d, p1, p2, n in zip(*f, strict=True)
+        ]
 
     def _point_jacobian(self, data, shape: int, p: np.ndarray, cache: dict) -> np.ndarray:
         """Translational Jacobian (3, nv) of world point ``p`` fixed to ``shape``'s joint."""
@@ -412,41 +493,23 @@ class CollisionChecker:
         Returns:
             G: shape (A, nv); h: shape (A,) [m]; with ``with_clearance`` the distances (A,).
         """
-        found = self.pairs(data, ignore_limbs, activation, self_collision)
+        f = self._nearby(data, ignore_limbs, activation, self_collision)
         nv = self.model.nv
-        if not found:
+        a, b, is_self, dist = f.a, f.b, f.is_self, f.dist
+        if not len(a):
             empty = (np.zeros((0, nv)), np.zeros(0))
             return (*empty, np.zeros(0)) if with_clearance else empty
-        a = np.array([f[0] for f in found])
-        b = np.array([f[1] for f in found])
-        is_self = np.array([f[2] for f in found])
-        dist = np.array([f[3] for f in found])
-        p1 = np.array([f[4] for f in found])
-        p2 = np.array([f[5] for f in found])
-        n = np.array([f[6] for f in found])
+        # data.J holds every joint's Jacobian columns in the WORLD frame (linear velocity of
+        # the point at the world origin, angular velocity): a world point p fixed to joint j
+        # moves with J_p = (Jv - [p]x Jw) over the columns supporting j, so that
+        # n^T J_p = n^T Jv - (n x p)^T Jw.
+        J = data.J
+        Jv, Jw = J[:3], J[3:]
         joints = self.shapes.joints
-        ja = joints[a]
-        jb = np.where(is_self, joints[np.where(is_self, b, 0)], 0)
-        needed = np.unique(np.concatenate([ja, jb[is_self]]))
-        J6 = {
-            int(j): pin.getJointJacobian(self.model, data, int(j), pin.LOCAL_WORLD_ALIGNED)
-            for j in needed
-        }
-        origin = {int(j): data.oMi[int(j)].translation for j in needed}
-
-        def normal_rows(jidx, points, n):
-            """``n^T J_p(point)`` for each pair: translational Jacobian of a point on a joint,
-            ``J_v - [r]x J_w`` with ``r`` from the joint origin, projected on ``n``."""
-            Jv = np.array([J6[int(j)][:3] for j in jidx])
-            Jw = np.array([J6[int(j)][3:] for j in jidx])
-            r = points - np.array([origin[int(j)] for j in jidx])
-            # n^T [r]x Jw = (n x r)^T Jw
-            return np.einsum("ai,aij->aj", n, Jv) - np.einsum("ai,aij->aj", np.cross(n, r), Jw)
-
-        grad = -normal_rows(ja, p1, n)
+        G = (f.n @ Jv - _cross(f.n, f.p1) @ Jw) * self._support[joints[a]]
         if is_self.any():
-            grad[is_self] += normal_rows(jb[is_self], p2[is_self], n[is_self])
-        G = -grad
+            s = is_self
+            G[s] -= (f.n[s] @ Jv - _cross(f.n[s], f.p2[s]) @ Jw) * self._support[joints[b[s]]]
         m = np.where(is_self, self_margin, margin)
         pinned = np.zeros(len(self.shapes.shapes), dtype=bool)
         for limb in hold_inside:

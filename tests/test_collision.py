@@ -190,3 +190,83 @@ def test_srdf_disabled_pairs_are_not_checked(talos):
     checked = {frozenset((shapes.links[a], shapes.links[b])) for a, b in shapes.self_pairs}
     assert not checked & disabled
     assert frozenset(("leg_left_4_link", "leg_right_4_link")) in checked  # knees still are
+
+
+def _reference_pairs(checker, data, activation):
+    """Every environment and self pair closer than ``activation`` [m], each by a plain
+    ``coal.distance`` call with transforms built in Python (no filter, no cache)."""
+    import coal
+
+    from planner.collision import body_shape, distance_request
+
+    s = checker.shapes
+    tf = []
+    for j, M in zip(s.joints, s.placements, strict=True):
+        oM = data.oMi[int(j)] * M
+        tf.append(coal.Transform3s(oM.rotation, oM.translation))
+    req = distance_request()
+    out = {}
+
+    def add(key, shape1, tf1, shape2, tf2):
+        res = coal.DistanceResult()
+        d = coal.distance(shape1, tf1, shape2, tf2, req, res)
+        if d < activation:
+            p1, p2 = np.array(res.getNearestPoint1()), np.array(res.getNearestPoint2())
+            out[key] = (d, p1, p2, np.array(res.normal))
+
+    for k, b in enumerate(checker.bodies):
+        tb = coal.Transform3s(b.rotation, b.position)
+        for a in range(len(s.shapes)):
+            add((a, k, False), s.shapes[a], tf[a], body_shape(b), tb)
+    for a, b in s.self_pairs:
+        add((int(a), int(b), True), s.shapes[a], tf[a], s.shapes[b], tf[b])
+    return out
+
+
+def test_fast_pairs_equal_plain_coal_distance_calls(robot):
+    """pairs() (geometry model, bounding-sphere filter, distance bounds kept across calls)
+    finds the same pairs with the same distances, witness points and normals (1e-9 m) as one
+    plain coal.distance call per pair, on random configurations with penetrations, each
+    checked twice (a warm-started GJK would differ on the second call)."""
+    m = robot.model
+    d = m.createData()
+    pin.framesForwardKinematics(m, d, robot.q_reference)
+    hand = d.oMf[robot.limb("right_hand").frame_id].translation
+    bodies = (*_bodies(), Box([0.3, 0.3, 0.05], hand, name="through_right_hand"))
+    checker = CollisionChecker(robot, bodies)
+    act = 0.1
+    seen = {"env": 0, "self": 0, "env<0": 0, "self<0": 0}
+    for seed in [s for s in range(12) for _ in range(2)]:
+        q = _perturbed(robot, seed, 0.6 if seed % 2 else 0.15)
+        pin.forwardKinematics(m, d, q)
+        ref = _reference_pairs(checker, d, act)
+        ours = {p[:3]: p[3:] for p in checker.pairs(d, activation=act)}
+        assert set(ours) == set(ref), seed
+        for key, (dist, p1, p2, n) in ref.items():
+            got = ours[key]
+            assert abs(got[0] - dist) <= 1e-9, (seed, key)
+            for x, y in zip(got[1:], (p1, p2, n), strict=True):
+                np.testing.assert_allclose(x, y, rtol=0, atol=1e-9)
+            kind = "self" if key[2] else "env"
+            seen[kind] += 1
+            seen[kind + "<0"] += dist < 0
+    assert all(v > 0 for v in seen.values()), seen
+
+
+def test_constraint_rows_equal_point_jacobians(talos):
+    """Each row of G is n^T J_p(p1) (minus n^T J_p(p2) for a self pair), with J_p from the
+    joint's LOCAL_WORLD_ALIGNED Jacobian (the per-pair formula)."""
+    checker = CollisionChecker(talos, _bodies())
+    m = talos.model
+    d = m.createData()
+    for seed in range(4):
+        q = _perturbed(talos, seed, 0.5)
+        pin.computeJointJacobians(m, d, q)
+        found = checker.pairs(d, activation=0.2)
+        G, _ = checker.linear_constraints(d, activation=0.2)
+        assert len(found) == len(G) and any(p[2] for p in found)
+        for row, (a, b, is_self, _dist, p1, p2, n) in zip(G, found, strict=True):
+            expect = n @ checker._point_jacobian(d, a, p1, {})
+            if is_self:
+                expect -= n @ checker._point_jacobian(d, b, p2, {})
+            np.testing.assert_allclose(row, expect, rtol=0, atol=1e-12)
