@@ -55,6 +55,11 @@ DISTAL_JOINTS = {"hand": 1, "foot": 2}
 
 IgnoreLimbs = Iterable[str] | Mapping[str, Iterable[int]]
 
+CENTRE_SLACK = 1e-6
+"""[m] subtracted from the bounding-centre distances computed from a Gram matrix, whose
+rounding error (~1e-7 m at worst for centres a few metres from the origin) it exceeds: the
+sphere gaps stay lower bounds of the exact distances."""
+
 
 class MinClearance(NamedTuple):
     """Smallest distance of a configuration.
@@ -290,7 +295,6 @@ class CollisionChecker:
         self.bodies = tuple(bodies)
         self.shapes = robot_shapes(robot)
         self._bshapes = [body_shape(b) for b in self.bodies]
-        self._btf = [coal.Transform3s(b.rotation, b.position) for b in self.bodies]
         self._bpos = np.array([b.position for b in self.bodies]).reshape(-1, 3)
         self._brad = np.array([b.bounding_radius for b in self.bodies])
         self._req = distance_request()
@@ -298,11 +302,14 @@ class CollisionChecker:
         self._geom_data = self._geom_model.createData()
         self._geoms = (*self.shapes.shapes, *self._bshapes)  # geometry index -> coal shape
         self._res = coal.DistanceResult()
-        joints = self.shapes.joints
-        self._joint_ids, self._shape_joint = np.unique(joints, return_inverse=True)
-        self._joint_ids = [int(j) for j in self._joint_ids]
         self._support = _support_columns(self.model)
         self._mask_cache: dict = {}
+        sp = self.shapes.self_pairs
+        radii = self.shapes.radii
+        self._env_radii = radii[:, None] + self._brad[None]  # (S, B) [m]
+        self._self_radii = radii[sp[:, 0]] + radii[sp[:, 1]]  # (P,) [m]
+        n_geoms = len(self.shapes.shapes) + len(self.bodies)
+        self._self_flat = sp[:, 0] * n_geoms + sp[:, 1]  # indices into (S + B, S + B)
         self._data = self.model.createData()
         self.work_data = self.model.createData()
         # temporal coherence: lower bounds [m] on every pair's distance, kept valid by
@@ -340,8 +347,8 @@ class CollisionChecker:
 
     def _joint_frames(self, data) -> tuple[np.ndarray, np.ndarray]:
         """Rotation (S, 3, 3) and bounding-sphere centre [m] (S, 3) of each shape's joint and
-        shape, world frame (one read of ``data.oMi`` per joint carrying shapes)."""
-        H = np.array([data.oMi[j].homogeneous for j in self._joint_ids])[self._shape_joint]
+        shape, world frame (``data.oMi`` read once, as a list: half the cost of indexing)."""
+        H = np.array([M.homogeneous for M in data.oMi.tolist()])[self.shapes.joints]
         R = H[:, :3, :3]
         c = np.einsum("sij,sj->si", R, self.shapes.centres) + H[:, :3, 3]
         return R, c
@@ -349,6 +356,15 @@ class CollisionChecker:
     def _world_centres(self, data) -> np.ndarray:
         """Bounding-sphere centres [m] of the shapes, world frame, (S, 3)."""
         return self._joint_frames(data)[1]
+
+    def _centre_distances(self, c: np.ndarray) -> np.ndarray:
+        """Distances [m] between the bounding centres of the shapes, then of the bodies,
+        (S + B, S + B), from one Gram matrix (``|x - y|^2 = |x|^2 + |y|^2 - 2 x.y``), lowered
+        by :data:`CENTRE_SLACK` to stay below the exact distances despite the rounding."""
+        x = np.concatenate([c, self._bpos]) if self.bodies else c
+        sq = np.einsum("ij,ij->i", x, x)
+        d2 = sq[:, None] + sq[None] - 2.0 * (x @ x.T)
+        return np.sqrt(np.maximum(d2, 0.0)) - CENTRE_SLACK
 
     def _update_bounds(self, c: np.ndarray, R: np.ndarray) -> None:
         """Lower the distance bounds by the largest motion of each shape since the last call.
@@ -364,7 +380,8 @@ class CollisionChecker:
             c0, R0 = self._prev
             cos = (np.einsum("sij,sij->s", R0, R) - 1.0) / 2.0
             angle = np.arccos(np.clip(cos, -1.0, 1.0))
-            motion = np.linalg.norm(c - c0, axis=1) + angle * self.shapes.radii + 1e-9
+            dc = c - c0
+            motion = np.sqrt(np.einsum("ij,ij->i", dc, dc)) + angle * self.shapes.radii + 1e-9
             self._env_lb -= motion[:, None]
             if len(self._self_lb):
                 pairs = self.shapes.self_pairs
@@ -384,12 +401,10 @@ class CollisionChecker:
         self._update_bounds(c, R)
         env_idx = np.zeros((0, 2), dtype=int)
         self_idx = np.zeros(0, dtype=int)
+        dc = self._centre_distances(c)
+        n_s = len(s.shapes)
         if self.bodies:
-            gap = (
-                np.linalg.norm(c[:, None] - self._bpos[None], axis=2)
-                - s.radii[:, None]
-                - self._brad[None]
-            )
+            gap = dc[:n_s, n_s:] - self._env_radii
             env_lb = np.maximum(self._env_lb, gap)
             self._env_lb = env_lb
             near = env_lb < activation
@@ -397,8 +412,7 @@ class CollisionChecker:
                 near &= ~self._mask(ignore_limbs)
             env_idx = np.argwhere(near)
         if self_collision and len(s.self_pairs):
-            i, k = s.self_pairs[:, 0], s.self_pairs[:, 1]
-            gap = np.linalg.norm(c[i] - c[k], axis=1) - s.radii[i] - s.radii[k]
+            gap = dc.ravel()[self._self_flat] - self._self_radii
             self_lb = np.maximum(self._self_lb, gap)
             self._self_lb = self_lb
             self_idx = np.flatnonzero(self_lb < activation)
@@ -412,15 +426,16 @@ class CollisionChecker:
         geom_b = np.where(np.arange(n_pairs) < n_env, pair_b + len(s.shapes), pair_b)
         dist = np.empty(n_pairs)
         kept, p1, p2, n = [], [], [], []
-        geoms, oMg, req, res = self._geoms, self._geom_data.oMg, self._req, self._res
+        geoms, oMg = self._geoms, self._geom_data.oMg.tolist()
+        distance, req, res = coal.distance, self._req, self._res
         for k, (ga, gb) in enumerate(zip(pair_a.tolist(), geom_b.tolist(), strict=True)):
             res.clear()
-            d = dist[k] = coal.distance(geoms[ga], oMg[ga], geoms[gb], oMg[gb], req, res)
+            d = dist[k] = distance(geoms[ga], oMg[ga], geoms[gb], oMg[gb], req, res)
             if d < activation:
                 kept.append(k)
-                p1.append(np.array(res.getNearestPoint1()))  # copies: res is reused
-                p2.append(np.array(res.getNearestPoint2()))
-                n.append(np.array(res.normal))
+                p1.append(res.getNearestPoint1())  # a copy
+                p2.append(res.getNearestPoint2())
+                n.append(res.normal.copy())  # a view into res, which is reused
         self.gjk_calls += n_pairs
         if n_env:
             self._env_lb[env_idx[:, 0], env_idx[:, 1]] = dist[:n_env]
