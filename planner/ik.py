@@ -27,6 +27,7 @@ limb in contact against the bodies its target lies on (see :mod:`planner.collisi
 
 from __future__ import annotations
 
+import ctypes
 from collections import OrderedDict
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -187,6 +188,67 @@ def _touched_bodies(checker, contacts, touch_distance):
     return out
 
 
+def _collision_rows(checker, d, q, activation, margin, ignore, self_collision, gain, pinned):
+    """``checker.linear_constraints`` at ``q`` (``d`` holds its Jacobians): ``G`` (A, nv),
+    ``h`` (A,) [m] and the pair distances (A,) [m], read-only.
+
+    The last few results are kept on the checker by (``q``, arguments): the optimizer starts
+    several IKs from the same ``q`` (a line search), whose first linearisation is then reused
+    (measured on the ladder balance: 32 of 102). The distances do not depend on the checker's
+    history (:meth:`CollisionChecker.pairs`), so a reused result equals a recomputed one.
+    """
+    key = (
+        q.tobytes(),
+        activation,
+        margin,
+        tuple((limb, tuple(idx)) for limb, idx in ignore.items()),
+        self_collision,
+        gain,
+        pinned,
+    )
+    cache = checker.__dict__.setdefault("_rows_cache", OrderedDict())
+    hit = cache.get(key)
+    if hit is not None:
+        cache.move_to_end(key)
+        return hit
+    out = checker.linear_constraints(
+        d,
+        activation,
+        margin,
+        ignore,
+        self_collision,
+        self_margin=0.0,
+        gain=gain,
+        with_clearance=True,
+        hold_inside=pinned,
+    )
+    for a in out:
+        a.setflags(write=False)
+    cache[key] = out
+    while len(cache) > 8:
+        cache.popitem(last=False)
+    return out
+
+
+def _daqp(P, g, G, h, lb, ub):
+    """``qpsolvers.solve_qp(P, g, G, h, lb=lb, ub=ub, solver="daqp")`` without its problem
+    checks (~40 us a call): the same arrays handed to ``daqp.solve`` (box bounds first, then
+    ``G x <= h`` rows with lower bound -1e30, no equalities), so the same ``x``.
+
+    Returns:
+        x (n,), or ``None`` when DAQP reports no solution.
+    """
+    import daqp  # present whenever qpsolvers lists "daqp"
+
+    n_box, n_ineq = len(lb), len(h)
+    upper = np.concatenate([ub, h])
+    lower = np.concatenate([lb, np.full(n_ineq, -1e30)])
+    A = G if n_ineq else np.zeros((0, len(g)))
+    sense = np.zeros(n_box + n_ineq, dtype=ctypes.c_int)
+    x, _, exitflag, _ = daqp.solve(P, g, A, upper, lower, sense)
+    return x if exitflag > 0 else None
+
+
 def _solve_step(P, g, G, h, lb, ub, solver):
     """QP step, checked; on failure a retry with non-negative ``h``, then damped least squares.
 
@@ -197,9 +259,18 @@ def _solve_step(P, g, G, h, lb, ub, solver):
         if tag == "qp-relaxed" and not np.any(h < 0):
             break
         try:
-            x = qpsolvers.solve_qp(
-                P, g, G if len(hh) else None, hh if len(hh) else None, lb=lb, ub=ub, solver=solver
-            )
+            if solver == "daqp":
+                x = _daqp(P, g, G, hh, lb, ub)
+            else:
+                x = qpsolvers.solve_qp(
+                    P,
+                    g,
+                    G if len(hh) else None,
+                    hh if len(hh) else None,
+                    lb=lb,
+                    ub=ub,
+                    solver=solver,
+                )
         except Exception:
             x = None
         if x is None or not np.all(np.isfinite(x)):
@@ -379,16 +450,8 @@ def solve_ik(
             b[rows - n_grav :] = -w_tau * g_q[grav]
             grav_res = float(np.linalg.norm(b[rows - n_grav :]))
         if check_collisions:
-            G, h, active = checker.linear_constraints(
-                d,
-                activation,
-                margin,
-                ignore,
-                self_collision,
-                self_margin=0.0,
-                gain=collision_gain,
-                with_clearance=True,
-                hold_inside=pinned,
+            G, h, active = _collision_rows(
+                checker, d, q, activation, margin, ignore, self_collision, collision_gain, pinned
             )
             G = G[:, free]
             clearance = float(active.min()) if len(active) else np.inf

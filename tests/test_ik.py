@@ -190,3 +190,37 @@ def test_a_set_back_sole_touches_the_rung_under_its_cop_region():
     for back, touched in ((0.0, True), (0.05, True), (0.08, False)):
         c = ContactState("right_foot", (0.45 - back, -0.1, 0.22), np.eye(3), lim)
         assert ("right_foot" in _touched_bodies(checker, [c], 0.01)) is touched, back
+
+
+@pytest.mark.skipif("daqp" not in SOLVERS, reason="daqp not supported")
+def test_direct_daqp_call_equals_qpsolvers():
+    """The IK's direct DAQP call returns qpsolvers' solution bit for bit (with and without
+    inequality rows, active and inactive), and None where qpsolvers returns None."""
+    import qpsolvers
+
+    from planner.ik import _daqp
+
+    if "daqp" not in qpsolvers.available_solvers:
+        pytest.skip("daqp not installed")
+    rng = np.random.default_rng(0)
+    for trial in range(20):
+        n, k = 12, trial % 5 * 3
+        M = rng.normal(size=(n, n))
+        P = M.T @ M + 1e-3 * np.eye(n)
+        g = rng.normal(size=n)
+        G = rng.normal(size=(k, n))
+        h = rng.normal(size=k) * 0.1
+        lb, ub = -0.2 * np.ones(n), 0.2 * np.ones(n)
+        ref = qpsolvers.solve_qp(
+            P, g, G if k else None, h if k else None, lb=lb, ub=ub, solver="daqp"
+        )
+        got = _daqp(P, g, G, h, lb, ub)
+        assert (ref is None) == (got is None), trial
+        if ref is not None:
+            np.testing.assert_array_equal(got, ref)
+    # infeasible: x >= 1 and x <= 0.2
+    n = 3
+    G, h = -np.eye(n)[:1], np.array([-1.0])
+    P, g, lb, ub = np.eye(n), np.zeros(n), -0.2 * np.ones(n), 0.2 * np.ones(n)
+    assert qpsolvers.solve_qp(P, g, G, h, lb=lb, ub=ub, solver="daqp") is None
+    assert _daqp(P, g, G, h, lb, ub) is None
