@@ -2,7 +2,10 @@
 
 Prints the median wall time of: one wrench QP per solver (3 and 4 contacts), one IK (cold and
 warm), one optimizer evaluation (IK + QP + CoM step), the whole balance optimisation; and the
-ratio of the last to the paper's 2.7 s (14 iterations, EusLisp on a Core i7-3520M).
+ratio of the last to the paper's 2.7 s (14 iterations, EusLisp on a Core i7-3520M). Also the
+cost of one collision linearisation (pairs, GJK calls, constraint rows) inside the balance.
+The IK's linearisation cache is cleared before every timed call (a repeated identical call
+would otherwise be served from it).
 
     .venv/bin/python bench/bench_optimizer.py [--repeat N]
 """
@@ -18,7 +21,7 @@ import numpy as np
 
 from planner.cli import balance_problem
 from planner.contact import contact_from_candidate
-from planner.ik import solve_ik
+from planner.ik import clear_linearisation_caches, collision_checker, solve_ik
 from planner.optimizer import OptimizerConfig, com_step, optimize_robot_state
 from planner.statics import optimize_brlv
 
@@ -28,10 +31,34 @@ PAPER_BALANCE_S = 2.7
 def median_time(fn, repeat: int) -> float:
     times = []
     for _ in range(repeat):
+        clear_linearisation_caches()
         t0 = time.perf_counter()
         fn()
         times.append(time.perf_counter() - t0)
     return statistics.median(times)
+
+
+def linearisation_cost(robot, contacts, q0, c0, bodies) -> tuple[float, list[int]]:
+    """Median wall time [s] of ``CollisionChecker.linear_constraints`` over the calls of one
+    balance optimisation, and the GJK calls of each."""
+    checker = collision_checker(robot, bodies)
+    inner = checker.linear_constraints
+    times, gjk = [], []
+
+    def timed(*args, **kwargs):
+        n0, t0 = checker.gjk_calls, time.perf_counter()
+        out = inner(*args, **kwargs)
+        times.append(time.perf_counter() - t0)
+        gjk.append(checker.gjk_calls - n0)
+        return out
+
+    checker.linear_constraints = timed
+    try:
+        clear_linearisation_caches()
+        optimize_robot_state(robot, contacts, q0, bodies, com_init=c0)
+    finally:
+        del checker.linear_constraints
+    return statistics.median(times), gjk
 
 
 def main(argv=None) -> None:
@@ -66,10 +93,10 @@ def main(argv=None) -> None:
         com_step(robot, sol, target)
 
     rows.append(("optimizer evaluation (IK + QP + Eq. 6-7)", median_time(evaluation, 30), ""))
-    runs = [
-        optimize_robot_state(robot, contacts, q0, scene.bodies, com_init=c0)
-        for _ in range(args.repeat)
-    ]
+    runs = []
+    for _ in range(args.repeat):
+        clear_linearisation_caches()
+        runs.append(optimize_robot_state(robot, contacts, q0, scene.bodies, com_init=c0))
     total = statistics.median(r.time_total for r in runs)
     r0 = runs[0]
     rows.append(
@@ -82,6 +109,14 @@ def main(argv=None) -> None:
     )
     rows.append(("  of which IK", statistics.median(r.time_ik for r in runs), ""))
     rows.append(("  of which wrench QP", statistics.median(r.time_qp for r in runs), ""))
+    per_call, gjk = linearisation_cost(robot, contacts, q0, c0, scene.bodies)
+    rows.append(
+        (
+            "  one collision linearisation (pairs + GJK + rows)",
+            per_call,
+            f"{len(gjk)} in one balance, {statistics.mean(gjk):.0f} GJK calls each",
+        )
+    )
     cfg20 = OptimizerConfig(max_iterations=20)
     t20 = median_time(
         lambda: optimize_robot_state(robot, contacts, q0, scene.bodies, com_init=c0, config=cfg20),

@@ -107,6 +107,13 @@ def collision_checker(robot: Robot, bodies: Sequence = ()) -> CollisionChecker:
     return checker
 
 
+def clear_linearisation_caches() -> None:
+    """Forget the collision linearisations kept by :func:`solve_ik` (benchmarks call it so
+    that repeating one solve measures the work, not the cache)."""
+    for checker in _CHECKERS.values():
+        checker.__dict__.pop("_rows_cache", None)
+
+
 def _check_inputs(robot, contacts, com_target, com_weights, solver):
     limbs = []
     for i, c in enumerate(contacts):
