@@ -2,7 +2,9 @@
 
 Prints the median wall time of one cold solve (from half-sitting) and of one warm solve (from
 the cold solution with the CoM target moved by 13 mm, as the BRLV optimiser does), with the
-iteration counts, for each QP solver. Run: ``.venv/bin/python bench/bench_ik.py``.
+iteration counts, for each QP solver, and the median cost of one collision linearisation
+(``CollisionChecker.linear_constraints``) with its GJK calls. The IK's linearisation cache is
+cleared before every timed solve. Run: ``.venv/bin/python bench/bench_ik.py``.
 """
 
 from __future__ import annotations
@@ -15,7 +17,7 @@ import pinocchio as pin
 
 from planner.contact import ContactState
 from planner.geometry import Box
-from planner.ik import SOLVERS, solve_ik
+from planner.ik import SOLVERS, clear_linearisation_caches, collision_checker, solve_ik
 from planner.robot import load_robot
 
 REPEATS = 30
@@ -49,15 +51,39 @@ def _setup():
 def _median_ms(fn) -> tuple[float, object]:
     times, result = [], None
     for _ in range(REPEATS):
+        clear_linearisation_caches()
         t = time.perf_counter()
         result = fn()
         times.append(time.perf_counter() - t)
     return 1e3 * statistics.median(times), result
 
 
+def _linearisation_us(robot, contacts, com, bodies) -> tuple[float, float]:
+    """Median time [us] of the collision linearisations of one cold solve and their mean GJK
+    calls."""
+    checker = collision_checker(robot, bodies)
+    inner = checker.linear_constraints
+    times, gjk = [], []
+
+    def timed(*args, **kwargs):
+        n0, t0 = checker.gjk_calls, time.perf_counter()
+        out = inner(*args, **kwargs)
+        times.append(time.perf_counter() - t0)
+        gjk.append(checker.gjk_calls - n0)
+        return out
+
+    checker.linear_constraints = timed
+    try:
+        clear_linearisation_caches()
+        solve_ik(robot, contacts, com, robot.q_reference, bodies)
+    finally:
+        del checker.linear_constraints
+    return 1e6 * statistics.median(times), statistics.mean(gjk)
+
+
 def main() -> None:
     robot, contacts, com, bodies = _setup()
-    solve_ik(robot, contacts, com, robot.q_reference, bodies)  # build the sphere model
+    solve_ik(robot, contacts, com, robot.q_reference, bodies)  # build the collision model
     print(f"{'solver':<10}{'case':<8}{'median [ms]':>12}{'iterations':>12}{'converged':>11}")
     for solver in SOLVERS:
         ms, cold = _median_ms(
@@ -69,6 +95,8 @@ def main() -> None:
             lambda s=solver, q=cold.q, c=shifted: solve_ik(robot, contacts, c, q, bodies, solver=s)
         )
         print(f"{solver:<10}{'warm':<8}{ms:>12.2f}{warm.iterations:>12}{warm.converged!s:>11}")
+    us, gjk = _linearisation_us(robot, contacts, com, bodies)
+    print(f"collision linearisation: median {us:.0f} us per call, {gjk:.0f} GJK calls per call")
 
 
 if __name__ == "__main__":
