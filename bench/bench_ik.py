@@ -58,27 +58,38 @@ def _median_ms(fn) -> tuple[float, object]:
     return 1e3 * statistics.median(times), result
 
 
-def _linearisation_us(robot, contacts, com, bodies) -> tuple[float, float]:
-    """Median time [us] of the collision linearisations of one cold solve and their mean GJK
-    calls."""
+def _linearisation_us(robot, contacts, com, bodies) -> tuple[float, float, float]:
+    """Median times [us] of the collision-pair searches (``CollisionChecker.nearby``) and of
+    the constraint rows (``constraint_rows``) of one cold solve, and the mean GJK calls."""
     checker = collision_checker(robot, bodies)
-    inner = checker.linear_constraints
-    times, gjk = [], []
+    times: dict = {"nearby": [], "constraint_rows": []}
+    gjk = []
 
-    def timed(*args, **kwargs):
-        n0, t0 = checker.gjk_calls, time.perf_counter()
-        out = inner(*args, **kwargs)
-        times.append(time.perf_counter() - t0)
-        gjk.append(checker.gjk_calls - n0)
-        return out
+    def timed(name):
+        inner = getattr(checker, name)
 
-    checker.linear_constraints = timed
+        def run(*args, **kwargs):
+            n0, t0 = checker.gjk_calls, time.perf_counter()
+            out = inner(*args, **kwargs)
+            times[name].append(time.perf_counter() - t0)
+            if name == "nearby":
+                gjk.append(checker.gjk_calls - n0)
+            return out
+
+        return run
+
+    checker.nearby = timed("nearby")
+    checker.constraint_rows = timed("constraint_rows")
     try:
         clear_linearisation_caches()
         solve_ik(robot, contacts, com, robot.q_reference, bodies)
     finally:
-        del checker.linear_constraints
-    return 1e6 * statistics.median(times), statistics.mean(gjk)
+        del checker.nearby, checker.constraint_rows
+    return (
+        1e6 * statistics.median(times["nearby"]),
+        1e6 * statistics.median(times["constraint_rows"]),
+        statistics.mean(gjk),
+    )
 
 
 def main() -> None:
@@ -95,8 +106,11 @@ def main() -> None:
             lambda s=solver, q=cold.q, c=shifted: solve_ik(robot, contacts, c, q, bodies, solver=s)
         )
         print(f"{solver:<10}{'warm':<8}{ms:>12.2f}{warm.iterations:>12}{warm.converged!s:>11}")
-    us, gjk = _linearisation_us(robot, contacts, com, bodies)
-    print(f"collision linearisation: median {us:.0f} us per call, {gjk:.0f} GJK calls per call")
+    pairs_us, rows_us, gjk = _linearisation_us(robot, contacts, com, bodies)
+    print(
+        f"collision pairs: median {pairs_us:.0f} us per search ({gjk:.0f} GJK calls), "
+        f"constraint rows {rows_us:.0f} us"
+    )
 
 
 if __name__ == "__main__":

@@ -38,27 +38,35 @@ def median_time(fn, repeat: int) -> float:
     return statistics.median(times)
 
 
-def linearisation_cost(robot, contacts, q0, c0, bodies) -> tuple[float, list[int]]:
-    """Median wall time [s] of ``CollisionChecker.linear_constraints`` over the calls of one
-    balance optimisation, and the GJK calls of each."""
+def linearisation_cost(robot, contacts, q0, c0, bodies) -> tuple[float, float, list[int]]:
+    """Median wall times [s] of ``CollisionChecker.nearby`` (bounds, GJK calls, witness
+    points) and of ``CollisionChecker.constraint_rows`` over the calls of one balance
+    optimisation, and the GJK calls of each ``nearby``."""
     checker = collision_checker(robot, bodies)
-    inner = checker.linear_constraints
-    times, gjk = [], []
+    times: dict = {"nearby": [], "constraint_rows": []}
+    gjk = []
 
-    def timed(*args, **kwargs):
-        n0, t0 = checker.gjk_calls, time.perf_counter()
-        out = inner(*args, **kwargs)
-        times.append(time.perf_counter() - t0)
-        gjk.append(checker.gjk_calls - n0)
-        return out
+    def timed(name):
+        inner = getattr(checker, name)
 
-    checker.linear_constraints = timed
+        def run(*args, **kwargs):
+            n0, t0 = checker.gjk_calls, time.perf_counter()
+            out = inner(*args, **kwargs)
+            times[name].append(time.perf_counter() - t0)
+            if name == "nearby":
+                gjk.append(checker.gjk_calls - n0)
+            return out
+
+        return run
+
+    checker.nearby = timed("nearby")
+    checker.constraint_rows = timed("constraint_rows")
     try:
         clear_linearisation_caches()
         optimize_robot_state(robot, contacts, q0, bodies, com_init=c0)
     finally:
-        del checker.linear_constraints
-    return statistics.median(times), gjk
+        del checker.nearby, checker.constraint_rows
+    return statistics.median(times["nearby"]), statistics.median(times["constraint_rows"]), gjk
 
 
 def main(argv=None) -> None:
@@ -109,14 +117,15 @@ def main(argv=None) -> None:
     )
     rows.append(("  of which IK", statistics.median(r.time_ik for r in runs), ""))
     rows.append(("  of which wrench QP", statistics.median(r.time_qp for r in runs), ""))
-    per_call, gjk = linearisation_cost(robot, contacts, q0, c0, scene.bodies)
+    t_pairs, t_rows, gjk = linearisation_cost(robot, contacts, q0, c0, scene.bodies)
     rows.append(
         (
-            "  one collision linearisation (pairs + GJK + rows)",
-            per_call,
+            "  one collision-pair search (bounds + GJK + witness points)",
+            t_pairs,
             f"{len(gjk)} in one balance, {statistics.mean(gjk):.0f} GJK calls each",
         )
     )
+    rows.append(("  one set of constraint rows (G, h) from the pairs", t_rows, ""))
     cfg20 = OptimizerConfig(max_iterations=20)
     t20 = median_time(
         lambda: optimize_robot_state(robot, contacts, q0, scene.bodies, com_init=c0, config=cfg20),

@@ -244,8 +244,8 @@ def _support_columns(model) -> np.ndarray:
     return out
 
 
-class _Pairs(NamedTuple):
-    """Nearby pairs as arrays (see :meth:`CollisionChecker.pairs`), ``A`` pairs."""
+class NearbyPairs(NamedTuple):
+    """Nearby pairs as arrays (:meth:`CollisionChecker.nearby`), ``A`` pairs, world frame."""
 
     a: np.ndarray  # shape index (A,)
     b: np.ndarray  # body index or second shape index (A,)
@@ -388,13 +388,13 @@ class CollisionChecker:
                 self._self_lb -= motion[pairs[:, 0]] + motion[pairs[:, 1]]
         self._prev = (c, R)
 
-    def _nearby(
+    def nearby(
         self,
         data,
-        ignore_limbs: IgnoreLimbs,
-        activation: float,
-        self_collision: bool,
-    ) -> _Pairs:
+        ignore_limbs: IgnoreLimbs = (),
+        activation: float = np.inf,
+        self_collision: bool = True,
+    ) -> NearbyPairs:
         """The pairs of :meth:`pairs` as arrays, in the same order (environment, then self)."""
         s = self.shapes
         R, c = self._joint_frames(data)
@@ -442,7 +442,7 @@ class CollisionChecker:
         if len(self_idx):
             self._self_lb[self_idx] = dist[n_env:]
         kept = np.array(kept, dtype=int)
-        return _Pairs(
+        return NearbyPairs(
             pair_a[kept],
             pair_b[kept],
             kept >= n_env,
@@ -466,7 +466,7 @@ class CollisionChecker:
         points [m] on ``a``/``b``; ``n`` the unit normal from ``a`` to ``b``. Pairs whose
         bounding spheres are farther apart than ``activation`` [m] are not computed.
         """
-        f = self._nearby(data, ignore_limbs, activation, self_collision)
+        f = self.nearby(data, ignore_limbs, activation, self_collision)
         return [
             (int(a), int(b), bool(is_self), float(d), p1, p2, n)
             for a, b, is_self, d, p1, p2, n in zip(*f, strict=True)
@@ -508,12 +508,25 @@ class CollisionChecker:
         Returns:
             G: shape (A, nv); h: shape (A,) [m]; with ``with_clearance`` the distances (A,).
         """
-        f = self._nearby(data, ignore_limbs, activation, self_collision)
+        f = self.nearby(data, ignore_limbs, activation, self_collision)
+        G, h = self.constraint_rows(data, f, margin, self_margin, gain, hold_inside)
+        return (G, h, f.dist) if with_clearance else (G, h)
+
+    def constraint_rows(
+        self,
+        data: pin.Data,
+        f: NearbyPairs,
+        margin: float = 0.0,
+        self_margin: float = 0.0,
+        gain: float = 1.0,
+        hold_inside: Iterable[str] = (),
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """The rows ``G`` (A, nv) and ``h`` (A,) [m] of :meth:`linear_constraints` for pairs
+        ``f`` found by :meth:`nearby` at the configuration of ``data`` (its Jacobians)."""
         nv = self.model.nv
         a, b, is_self, dist = f.a, f.b, f.is_self, f.dist
         if not len(a):
-            empty = (np.zeros((0, nv)), np.zeros(0))
-            return (*empty, np.zeros(0)) if with_clearance else empty
+            return np.zeros((0, nv)), np.zeros(0)
         # data.J holds every joint's Jacobian columns in the WORLD frame (linear velocity of
         # the point at the world origin, angular velocity): a world point p fixed to joint j
         # moves with J_p = (Jv - [p]x Jw) over the columns supporting j, so that
@@ -533,7 +546,7 @@ class CollisionChecker:
             hold = pinned[a] | (is_self & pinned[np.where(is_self, b, 0)])
             m = np.where(hold, np.minimum(m, np.maximum(dist, 0.0)), m)
         h = gain * (dist - m)
-        return (G, h, dist) if with_clearance else (G, h)
+        return G, h
 
     def min_clearance(
         self,

@@ -195,46 +195,48 @@ def _touched_bodies(checker, contacts, touch_distance):
     return out
 
 
-def _collision_rows(checker, d, q, activation, margin, ignore, self_collision, gain, pinned):
-    """``checker.linear_constraints`` at ``q`` (``d`` holds its Jacobians): ``G`` (A, nv),
-    ``h`` (A,) [m] and the pair distances (A,) [m], read-only.
+class _Linearisation:
+    """The collision pairs of one IK configuration and, once asked for, their rows."""
 
-    The last few results are kept on the checker by (``q``, arguments): the optimizer starts
-    several IKs from the same ``q`` (a line search), whose first linearisation is then reused
+    __slots__ = ("pairs", "rows")
+
+    def __init__(self, pairs):
+        self.pairs = pairs
+        self.rows = None
+
+
+def _linearisation(checker, d, q, activation, ignore, self_collision) -> _Linearisation:
+    """``checker.nearby`` at ``q`` (``d`` holds its kinematics), kept for reuse.
+
+    The last few are kept on the checker by (``q``, arguments): the optimizer starts several
+    IKs from the same ``q`` (a line search), whose first linearisation is then reused
     (measured on the ladder balance: 32 of 102). The distances do not depend on the checker's
     history (:meth:`CollisionChecker.pairs`), so a reused result equals a recomputed one.
     """
     key = (
         q.tobytes(),
         activation,
-        margin,
         tuple((limb, tuple(idx)) for limb, idx in ignore.items()),
         self_collision,
-        gain,
-        pinned,
     )
     cache = checker.__dict__.setdefault("_rows_cache", OrderedDict())
     hit = cache.get(key)
     if hit is not None:
         cache.move_to_end(key)
         return hit
-    out = checker.linear_constraints(
-        d,
-        activation,
-        margin,
-        ignore,
-        self_collision,
-        self_margin=0.0,
-        gain=gain,
-        with_clearance=True,
-        hold_inside=pinned,
-    )
-    for a in out:
-        a.setflags(write=False)
-    cache[key] = out
+    out = cache[key] = _Linearisation(checker.nearby(d, ignore, activation, self_collision))
     while len(cache) > 8:
         cache.popitem(last=False)
     return out
+
+
+def _rows(checker, d, lin: _Linearisation, margin, gain, pinned):
+    """``G`` (A, nv) and ``h`` (A,) [m] of ``lin`` (computed once per linearisation)."""
+    key = (margin, gain, pinned)
+    if lin.rows is None or lin.rows[0] != key:
+        G, h = checker.constraint_rows(d, lin.pairs, margin, 0.0, gain, pinned)
+        lin.rows = (key, G, h)
+    return lin.rows[1], lin.rows[2]
 
 
 def _daqp(P, g, G, h, lb, ub):
@@ -457,13 +459,9 @@ def solve_ik(
             b[rows - n_grav :] = -w_tau * g_q[grav]
             grav_res = float(np.linalg.norm(b[rows - n_grav :]))
         if check_collisions:
-            G, h, active = _collision_rows(
-                checker, d, q, activation, margin, ignore, self_collision, collision_gain, pinned
-            )
-            G = G[:, free]
-            clearance = float(active.min()) if len(active) else np.inf
-        else:
-            G, h = np.zeros((0, len(free))), np.zeros(0)
+            lin = _linearisation(checker, d, q, activation, ignore, self_collision)
+            dist = lin.pairs.dist
+            clearance = float(dist.min()) if len(dist) else np.inf
         score = max(
             float(np.max(pos_err / position_tol, initial=0.0)),
             float(np.max(rot_err / rotation_tol, initial=0.0)),
@@ -505,6 +503,11 @@ def solve_ik(
         qa = q[fa + 1]
         lb[6:] = np.maximum(lb[6:], lower - qa)
         ub[6:] = np.minimum(ub[6:], upper - qa)
+        if check_collisions:
+            G, h = _rows(checker, d, lin, margin, collision_gain, pinned)
+            G = G[:, free]
+        else:
+            G, h = np.zeros((0, len(free))), np.zeros(0)
         x, method = _solve_step(P, g, G, h, lb, ub, solver)
         methods.add(method)
         dq = np.zeros(nv)
