@@ -28,6 +28,7 @@ limb in contact against the bodies its target lies on (see :mod:`planner.collisi
 from __future__ import annotations
 
 import ctypes
+import math
 from collections import OrderedDict
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -425,6 +426,9 @@ def solve_ik(
     reg[6:] += posture_weight
     q_ref = robot.q_reference
     lb, ub = np.empty(len(free)), np.empty(len(free))
+    w_rows = np.concatenate(
+        [weights, [com_weight] * (rows - len(weights) - n_grav), [gravity_weight] * n_grav]
+    )
 
     best, since_best, message = np.inf, 0, ""
     grav_prev = grav_res = np.inf
@@ -440,15 +444,16 @@ def solve_ik(
             fMt = oMf.actInv(oMt)
             e = pin.log6(fMt).vector
             if k < nc:
-                pos_err[k] = np.linalg.norm(oMt.translation - oMf.translation)
-                rot_err[k] = np.linalg.norm(e[3:])
+                dp = oMt.translation - oMf.translation
+                pos_err[k] = math.sqrt(dp @ dp)  # = np.linalg.norm, without its overhead
+                rot_err[k] = math.sqrt(e[3:] @ e[3:])
             J = pin.getFrameJacobian(m, d, fid, pin.LOCAL)
             A[6 * k : 6 * k + 6] = pin.Jlog6(fMt.inverse()) @ J
             b[6 * k : 6 * k + 6] = e
         if has_com:
             Jc = pin.jacobianCenterOfMass(m, d, False)
             ec = w_com * (target - d.com[0])
-            com_err = float(np.linalg.norm(ec))
+            com_err = math.sqrt(ec @ ec)
             r_com = 6 * len(targets)
             A[r_com : r_com + 3] = w_com[:, None] * Jc
             b[r_com : r_com + 3] = ec
@@ -489,13 +494,10 @@ def solve_ik(
             message = f"iteration cap {max_iterations} reached"
             break
         # QP on the free coordinates
-        w_rows = np.concatenate(
-            [weights, [com_weight] * (rows - len(weights) - n_grav), [gravity_weight] * n_grav]
-        )
         Wa = A[:, free] * w_rows[:, None]
         wb = b * w_rows
         P = Wa.T @ Wa
-        P[np.diag_indices_from(P)] += reg
+        P.flat[:: len(free) + 1] += reg  # the diagonal
         g = -Wa.T @ wb
         g[6:] -= posture_weight * pin.difference(m, q, q_ref)[fa]
         lb[:] = -trust_region
