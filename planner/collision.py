@@ -353,10 +353,6 @@ class CollisionChecker:
         c = np.einsum("sij,sj->si", R, self.shapes.centres) + H[:, :3, 3]
         return R, c
 
-    def _world_centres(self, data) -> np.ndarray:
-        """Bounding-sphere centres [m] of the shapes, world frame, (S, 3)."""
-        return self._joint_frames(data)[1]
-
     def _centre_distances(self, c: np.ndarray) -> np.ndarray:
         """Distances [m] between the bounding centres of the shapes, then of the bodies,
         (S + B, S + B), from one Gram matrix (``|x - y|^2 = |x|^2 + |y|^2 - 2 x.y``), lowered
@@ -395,7 +391,19 @@ class CollisionChecker:
         activation: float = np.inf,
         self_collision: bool = True,
     ) -> NearbyPairs:
-        """The pairs of :meth:`pairs` as arrays, in the same order (environment, then self)."""
+        """The pairs of :meth:`pairs` as arrays, in the same order (environment, then self).
+
+        Args:
+            data: Pinocchio data after ``pin.forwardKinematics`` at the configuration.
+            ignore_limbs: environment pairs left out (see the module docstring).
+            activation: pairs at or beyond this distance [m] are not returned (those whose
+                distance lower bound reaches it get no GJK call).
+            self_collision: also the robot's self pairs.
+
+        Returns:
+            Shape and body (or second shape) indices, signed distances [m], witness points
+            [m] and unit normals from ``a`` to ``b``, world frame.
+        """
         s = self.shapes
         R, c = self._joint_frames(data)
         self._update_bounds(c, R)
