@@ -225,7 +225,10 @@ def _linearisation(checker, d, q, activation, ignore, self_collision) -> _Linear
     if hit is not None:
         cache.move_to_end(key)
         return hit
-    out = cache[key] = _Linearisation(checker.nearby(d, ignore, activation, self_collision))
+    pairs = checker.nearby(d, ignore, activation, self_collision)
+    for arr in pairs:
+        arr.setflags(write=False)  # shared by the IKs that reuse it
+    out = cache[key] = _Linearisation(pairs)
     while len(cache) > 8:
         cache.popitem(last=False)
     return out
@@ -236,6 +239,8 @@ def _rows(checker, d, lin: _Linearisation, margin, gain, pinned):
     key = (margin, gain, pinned)
     if lin.rows is None or lin.rows[0] != key:
         G, h = checker.constraint_rows(d, lin.pairs, margin, 0.0, gain, pinned)
+        G.setflags(write=False)
+        h.setflags(write=False)
         lin.rows = (key, G, h)
     return lin.rows[1], lin.rows[2]
 
