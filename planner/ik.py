@@ -27,6 +27,8 @@ limb in contact against the bodies its target lies on (see :mod:`planner.collisi
 
 from __future__ import annotations
 
+import ctypes
+import math
 from collections import OrderedDict
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -104,6 +106,13 @@ def collision_checker(robot: Robot, bodies: Sequence = ()) -> CollisionChecker:
     while len(_CHECKERS) > 8:
         _CHECKERS.popitem(last=False)
     return checker
+
+
+def clear_linearisation_caches() -> None:
+    """Forget the collision linearisations kept by :func:`solve_ik` (benchmarks call it so
+    that repeating one solve measures the work, not the cache)."""
+    for checker in _CHECKERS.values():
+        checker.__dict__.pop("_rows_cache", None)
 
 
 def _check_inputs(robot, contacts, com_target, com_weights, solver):
@@ -187,6 +196,74 @@ def _touched_bodies(checker, contacts, touch_distance):
     return out
 
 
+class _Linearisation:
+    """The collision pairs of one IK configuration and, once asked for, their rows."""
+
+    __slots__ = ("pairs", "rows")
+
+    def __init__(self, pairs):
+        self.pairs = pairs
+        self.rows = None
+
+
+def _linearisation(checker, d, q, activation, ignore, self_collision) -> _Linearisation:
+    """``checker.nearby`` at ``q`` (``d`` holds its kinematics), kept for reuse.
+
+    The last few are kept on the checker by (``q``, arguments): the optimizer starts several
+    IKs from the same ``q`` (a line search), whose first linearisation is then reused
+    (measured on the ladder balance: 32 of 102). The distances do not depend on the checker's
+    history (:meth:`CollisionChecker.pairs`), so a reused result equals a recomputed one.
+    """
+    key = (
+        q.tobytes(),
+        activation,
+        tuple((limb, tuple(idx)) for limb, idx in ignore.items()),
+        self_collision,
+    )
+    cache = checker.__dict__.setdefault("_rows_cache", OrderedDict())
+    hit = cache.get(key)
+    if hit is not None:
+        cache.move_to_end(key)
+        return hit
+    pairs = checker.nearby(d, ignore, activation, self_collision)
+    for arr in pairs:
+        arr.setflags(write=False)  # shared by the IKs that reuse it
+    out = cache[key] = _Linearisation(pairs)
+    while len(cache) > 8:
+        cache.popitem(last=False)
+    return out
+
+
+def _rows(checker, d, lin: _Linearisation, margin, gain, pinned):
+    """``G`` (A, nv) and ``h`` (A,) [m] of ``lin`` (computed once per linearisation)."""
+    key = (margin, gain, pinned)
+    if lin.rows is None or lin.rows[0] != key:
+        G, h = checker.constraint_rows(d, lin.pairs, margin, 0.0, gain, pinned)
+        G.setflags(write=False)
+        h.setflags(write=False)
+        lin.rows = (key, G, h)
+    return lin.rows[1], lin.rows[2]
+
+
+def _daqp(P, g, G, h, lb, ub):
+    """``qpsolvers.solve_qp(P, g, G, h, lb=lb, ub=ub, solver="daqp")`` without its problem
+    checks (~40 us a call): the same arrays handed to ``daqp.solve`` (box bounds first, then
+    ``G x <= h`` rows with lower bound -1e30, no equalities), so the same ``x``.
+
+    Returns:
+        x (n,), or ``None`` when DAQP reports no solution.
+    """
+    import daqp  # present whenever qpsolvers lists "daqp"
+
+    n_box, n_ineq = len(lb), len(h)
+    upper = np.concatenate([ub, h])
+    lower = np.concatenate([lb, np.full(n_ineq, -1e30)])
+    A = G if n_ineq else np.zeros((0, len(g)))
+    sense = np.zeros(n_box + n_ineq, dtype=ctypes.c_int)
+    x, _, exitflag, _ = daqp.solve(P, g, A, upper, lower, sense)
+    return x if exitflag > 0 else None
+
+
 def _solve_step(P, g, G, h, lb, ub, solver):
     """QP step, checked; on failure a retry with non-negative ``h``, then damped least squares.
 
@@ -197,9 +274,18 @@ def _solve_step(P, g, G, h, lb, ub, solver):
         if tag == "qp-relaxed" and not np.any(h < 0):
             break
         try:
-            x = qpsolvers.solve_qp(
-                P, g, G if len(hh) else None, hh if len(hh) else None, lb=lb, ub=ub, solver=solver
-            )
+            if solver == "daqp":
+                x = _daqp(P, g, G, hh, lb, ub)
+            else:
+                x = qpsolvers.solve_qp(
+                    P,
+                    g,
+                    G if len(hh) else None,
+                    hh if len(hh) else None,
+                    lb=lb,
+                    ub=ub,
+                    solver=solver,
+                )
         except Exception:
             x = None
         if x is None or not np.all(np.isfinite(x)):
@@ -345,6 +431,9 @@ def solve_ik(
     reg[6:] += posture_weight
     q_ref = robot.q_reference
     lb, ub = np.empty(len(free)), np.empty(len(free))
+    w_rows = np.concatenate(
+        [weights, [com_weight] * (rows - len(weights) - n_grav), [gravity_weight] * n_grav]
+    )
 
     best, since_best, message = np.inf, 0, ""
     grav_prev = grav_res = np.inf
@@ -360,15 +449,16 @@ def solve_ik(
             fMt = oMf.actInv(oMt)
             e = pin.log6(fMt).vector
             if k < nc:
-                pos_err[k] = np.linalg.norm(oMt.translation - oMf.translation)
-                rot_err[k] = np.linalg.norm(e[3:])
+                dp = oMt.translation - oMf.translation
+                pos_err[k] = math.sqrt(dp @ dp)  # = np.linalg.norm, without its overhead
+                rot_err[k] = math.sqrt(e[3:] @ e[3:])
             J = pin.getFrameJacobian(m, d, fid, pin.LOCAL)
             A[6 * k : 6 * k + 6] = pin.Jlog6(fMt.inverse()) @ J
             b[6 * k : 6 * k + 6] = e
         if has_com:
             Jc = pin.jacobianCenterOfMass(m, d, False)
             ec = w_com * (target - d.com[0])
-            com_err = float(np.linalg.norm(ec))
+            com_err = math.sqrt(ec @ ec)
             r_com = 6 * len(targets)
             A[r_com : r_com + 3] = w_com[:, None] * Jc
             b[r_com : r_com + 3] = ec
@@ -379,21 +469,9 @@ def solve_ik(
             b[rows - n_grav :] = -w_tau * g_q[grav]
             grav_res = float(np.linalg.norm(b[rows - n_grav :]))
         if check_collisions:
-            G, h, active = checker.linear_constraints(
-                d,
-                activation,
-                margin,
-                ignore,
-                self_collision,
-                self_margin=0.0,
-                gain=collision_gain,
-                with_clearance=True,
-                hold_inside=pinned,
-            )
-            G = G[:, free]
-            clearance = float(active.min()) if len(active) else np.inf
-        else:
-            G, h = np.zeros((0, len(free))), np.zeros(0)
+            lin = _linearisation(checker, d, q, activation, ignore, self_collision)
+            dist = lin.pairs.dist
+            clearance = float(dist.min()) if len(dist) else np.inf
         score = max(
             float(np.max(pos_err / position_tol, initial=0.0)),
             float(np.max(rot_err / rotation_tol, initial=0.0)),
@@ -421,13 +499,10 @@ def solve_ik(
             message = f"iteration cap {max_iterations} reached"
             break
         # QP on the free coordinates
-        w_rows = np.concatenate(
-            [weights, [com_weight] * (rows - len(weights) - n_grav), [gravity_weight] * n_grav]
-        )
         Wa = A[:, free] * w_rows[:, None]
         wb = b * w_rows
         P = Wa.T @ Wa
-        P[np.diag_indices_from(P)] += reg
+        P.flat[:: len(free) + 1] += reg  # the diagonal
         g = -Wa.T @ wb
         g[6:] -= posture_weight * pin.difference(m, q, q_ref)[fa]
         lb[:] = -trust_region
@@ -435,6 +510,11 @@ def solve_ik(
         qa = q[fa + 1]
         lb[6:] = np.maximum(lb[6:], lower - qa)
         ub[6:] = np.minimum(ub[6:], upper - qa)
+        if check_collisions:
+            G, h = _rows(checker, d, lin, margin, collision_gain, pinned)
+            G = G[:, free]
+        else:
+            G, h = np.zeros((0, len(free))), np.zeros(0)
         x, method = _solve_step(P, g, G, h, lb, ub, solver)
         methods.add(method)
         dq = np.zeros(nv)
