@@ -73,8 +73,9 @@ Contacts:
 
 Measurements, at every ``record_every`` steps: applied joint torques [N m]; contact wrenches
 in the planned contact frames [N, N m] (feet: sum of ``p.getContactPoints`` normal and lateral
-forces with their moments about the contact point; hands: ``p.getConstraintState`` forces,
-world axes, as the force on the robot); slip of each contact (distance [m] of its contact
+forces with their moments about the contact point; hands: ``p.getConstraintState``, the
+force on the robot in world axes and the moment about the contact point in the constraint's
+frame, which is the planned contact frame); slip of each contact (distance [m] of its contact
 frame from the planned position; a released contact whose load ends before the motion does,
 see :func:`planner.connector.connect`, is free from then on: ``nan``, and a hand's constraint
 is removed); base position and tilt; the measured BRLV
@@ -478,9 +479,11 @@ class Executor:
         w = np.zeros(6)
         state = np.array(p.getConstraintState(cid, physicsClientId=self.client))
         w[: len(state)] = state
-        R = contact.rotation
-        # constraint forces on the robot's link, world axes, about the contact point
-        return np.concatenate([R.T @ w[:3], R.T @ w[3:6]])
+        # on the robot's link: the force in world axes, the moment about the contact point in
+        # the constraint's frame, the planned contact frame (measured: hanging by one hand,
+        # the moment is R^T (c - p) x m g; rotating it by R^T again, as before, gave
+        # (317, 290, -37) N m instead of (-346, -231, -109) N m)
+        return np.concatenate([contact.rotation.T @ w[:3], w[3:6]])
 
     def render(self, width: int = 320, height: int = 240, camera: Camera | None = None):
         """RGB frame (uint8, (height, width, 3)) of the current simulation state."""

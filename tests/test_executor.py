@@ -170,3 +170,45 @@ def test_com_balance_with_grasps_hands_push_horizontally_feet_vertically():
     np.testing.assert_allclose(force, f, atol=1e-8)
     np.testing.assert_allclose(hands_xy, [f[0], f[1], 0.0], atol=1e-8)
     np.testing.assert_allclose(feet_z, [0.0, 0.0, f[2]], atol=1e-8)
+
+
+def test_hanging_by_one_hand_measures_the_gravity_wrench():
+    """Hanging still by a grasp (joints locked): the measured hand wrench is the gravity
+    wrench, force ``m g`` up and moment ``(c - p) x m g z`` about the grasp, contact frame
+    (rotated off the hand link's axes, so a frame or sign error shows)."""
+    import pybullet as p
+
+    from planner.contact import ContactState, TFMLimits
+    from planner.executor import Executor
+    from planner.robot import load_robot
+
+    robot = load_robot("talos", 1.0)
+    m = robot.model
+    d = m.createData()
+    q = np.array(robot.q_reference)
+    q[2] = 1.5
+    pin.framesForwardKinematics(m, d, q)
+    oMh = d.oMf[robot.limb("right_hand").frame_id]
+    R = oMh.rotation @ pin.rpy.rpyToMatrix(0.4, 0.0, 0.3)
+    limits = TFMLimits(bilateral=True, f0=np.full(6, 5000.0))  # the grasp holds the weight
+    grasp = ContactState("right_hand", oMh.translation.copy(), R, limits)
+    with Executor(robot) as ex:
+        ex.world.set_configuration(q)
+        ex._attach(grasp)
+        qa = q[ex._qidx].tolist()
+        p.setJointMotorControlArray(
+            ex.rid, ex._joints, p.POSITION_CONTROL, targetPositions=qa,
+            forces=[5000.0] * len(qa), physicsClientId=ex.client,
+        )  # fmt: skip
+        for _ in range(3000):
+            p.stepSimulation(physicsClientId=ex.client)
+        wrench = ex._hand_wrench(grasp)
+        q_sim, _ = ex._state()
+        pos, R_sim = ex.contact_pose("right_hand")
+    assert np.linalg.norm(pin.log3(R_sim.T @ R)) < 0.02  # held in the planned frame
+    com = pin.centerOfMass(m, d, q_sim)
+    f = np.array([0.0, 0.0, robot.mass * GRAVITY])
+    n = np.cross(com - pos, f)  # about the grasp, world axes
+    assert np.linalg.norm(n) > 300.0  # the moment is large: a wrong frame cannot pass
+    np.testing.assert_allclose(wrench[:3], R.T @ f, atol=0.03 * f[2])
+    np.testing.assert_allclose(wrench[3:], R.T @ n, atol=0.05 * np.linalg.norm(n))
