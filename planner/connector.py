@@ -49,8 +49,14 @@ at ``samples`` values of ``sigma``: the support contacts fixed, the swing frame 
 the CoM horizontally on its line, warm-started sample to sample. A forward pass from the start
 configuration does not end exactly on the end key pose (redundancy); the remaining difference
 is spread over the path with a smoothstep and every sample is polished by the IK again, so the
-joint path starts at the start key pose and ends at the end key pose. The samples are joined by
-a cubic spline in the tangent space at the start configuration (``pin.difference``).
+joint path starts at the start key pose and ends at the end key pose. Each forward sample's
+seed is the previous sample moved by one step of the joint-space interpolation between the
+key poses, and the IK steps are damped (1e-3): warm-started from the previous sample alone
+with the IK's light damping, a redundant or free arm drifted to another IK branch than the end
+key pose's and the path jumped back in its last sample (step ladder at torque scale 0.6: up to
+1.8 rad between two samples of 21 on a free arm, accelerations that tipped the robot). The
+samples are joined by a cubic spline in the tangent space at the start configuration
+(``pin.difference``).
 
 Timing (IV-B). For a duration ``T`` [s], :func:`time_trajectory` samples ``q(t)``, ``dq``,
 ``ddq`` (Pinocchio velocity coordinates, free-flyer twist in the base's LOCAL frame) and
@@ -447,6 +453,20 @@ class MotionPath:
     lifted: tuple[str, ...] = ()
 
 
+def _unloaded_joints(robot: Robot, loaded: set[str]) -> list[int]:
+    """Velocity indices of the actuated 1-dof joints whose subtree holds none of the
+    ``loaded`` limbs' contact frames: their torque is their gravity torque."""
+    m = robot.model
+    parents = {m.frames[robot.limb(lb).frame_id].parentJoint for lb in loaded}
+    return [
+        m.joints[j].idx_v
+        for j in range(2, m.njoints)
+        if m.joints[j].nv == 1
+        and not robot.locked[m.joints[j].idx_v - 6]
+        and not parents.intersection(m.subtrees[j])
+    ]
+
+
 def connect(
     robot: Robot,
     start: RobotState,
@@ -459,6 +479,11 @@ def connect(
     ik_iterations: int = 60,
     release: float = 0.5,
     lift_tol: float = 1e-3,
+    seeding: str = "interpolate",
+    ik_damping: float = 1e-3,
+    gravity_weight: float = 0.0,
+    gravity_trust_region: float = 0.05,
+    gravity_iterations: int = 80,
 ) -> MotionPath:
     """Whole-body path from key pose ``start`` to key pose ``end`` (module docstring).
 
@@ -474,6 +499,15 @@ def connect(
             contact in the end key pose carries no load any more and the limb lifts off.
         lift_tol: distance [m] of the released limb's end pose from its contact above which
             it lifts off (below, the contact is held to the end, as a hand's remove).
+        seeding: ``"interpolate"``: each IK sample starts from the previous one moved by one
+            step of the key poses' joint-space interpolation (then from the previous one
+            alone if that does not converge); ``"forward"``: from the previous one only.
+        ik_damping: Tikhonov damping of the IK steps (larger than the IK's default: the
+            solution stays near its seed in the null space, module docstring).
+        gravity_weight: weight of the IK's gravity-torque task on the joints whose subtree
+            holds no loaded contact (a swinging or free arm); 0: off.
+        gravity_trust_region: IK trust region [rad] with the gravity task.
+        gravity_iterations: IK iteration cap with the gravity task.
 
     Raises:
         InvalidInput: the two states move more than one limb, or ``samples < 3``.
@@ -542,16 +576,43 @@ def connect(
         # with a lift-off, the CoM is over the remaining supports before the limb leaves
         return cs, c0 + (c1 - c0) * min(x / rel, 1.0)
 
-    def solve(x, q_init):
-        cs, com = tasks(x)
-        return solve_ik(robot, cs, com, q_init, bodies, max_iterations=ik_iterations)
+    kw = dict(max_iterations=ik_iterations, damping=ik_damping)
+    if gravity_weight > 0:
+        held = {c.limb for c, a, b in zip(contacts, load_start, load_end, strict=True) if a or b}
+        kw.update(
+            gravity_joints=_unloaded_joints(robot, held),
+            gravity_weight=gravity_weight,
+            trust_region=gravity_trust_region,
+            max_iterations=max(ik_iterations, gravity_iterations),
+        )
 
-    # forward pass
-    qs = [np.array(start.q)]
+    def solve(x, *seeds):
+        """The IK from the first seed that converges (else the smallest contact error)."""
+        cs, com = tasks(x)
+        best = None
+        for q_init in seeds:
+            ik = solve_ik(robot, cs, com, q_init, bodies, **kw)
+            if not ik.converged:  # finish with the plain IK (damping slows it near singularities)
+                ik = solve_ik(robot, cs, com, ik.q, bodies, max_iterations=ik_iterations)
+            if ik.converged:
+                return ik
+            err = max(e[0] for e in ik.contact_errors.values())
+            if best is None or err < best[0]:
+                best = (err, ik)
+        return best[1]
+
+    qa, qb = np.asarray(start.q), np.asarray(end.q)
+    if seeding not in ("interpolate", "forward"):
+        raise InvalidInput("seeding", seeding, "must be 'interpolate' or 'forward'")
+    # forward pass: each sample warm-started by the previous one, moved by the step of the
+    # key poses' joint-space interpolation ("interpolate") or not ("forward")
+    step = pin.difference(m, qa, qb) / (samples - 1) if seeding == "interpolate" else np.zeros(m.nv)
+    qs = [np.array(qa)]
     for x in sig[1:]:
-        qs.append(np.array(solve(x, qs[-1]).q))
+        seeds = [pin.integrate(m, qs[-1], step), qs[-1]] if seeding == "interpolate" else [qs[-1]]
+        qs.append(np.array(solve(x, *seeds).q))
     # spread the remaining difference to the end key pose, then polish
-    delta = pin.difference(m, qs[-1], np.asarray(end.q))
+    delta = pin.difference(m, qs[-1], qb)
     errs, com_errs, clear, conv = [], [], [], 0
     out = []
     for k, x in enumerate(sig):
@@ -561,7 +622,7 @@ def connect(
             out.append(np.array(end.q))
         else:
             q_blend = pin.integrate(m, qs[k], float(_smoothstep(x)) * delta)
-            ik = solve(x, q_blend)
+            ik = solve(x, q_blend, qs[k])
             out.append(np.array(ik.q))
             errs.append(max(e[0] for e in ik.contact_errors.values()))
             com_errs.append(ik.com_error)
