@@ -53,11 +53,16 @@ velocity motors disabled (``VELOCITY_CONTROL`` with zero force) and the torques 
 Contacts:
 
 * feet: the foot links and the scene bodies get friction ``mu`` of the contact
-  (PyBullet multiplies the two bodies' coefficients; the bodies get 1.0). PyBullet's foot
-  hulls reach ~1.4 mm below Talos's sole frames, so the robot is first lifted out of that
-  penetration (along the contact normal): otherwise the first step's impulse (measured 576
-  and 931 N instead of ~440 N per foot) pops it up and the measured BRLV peaks at 1.5 at
-  ``t = 0``. Slips therefore start at ~1.4 mm (the lift);
+  (PyBullet multiplies the two bodies' coefficients; the bodies get 1.0), and the torsional
+  friction ``mu_z`` [m] of the TFM limits (``|n_z| <= mu_z f_z``) as PyBullet's spinning
+  friction. Without it a sole's torsional friction is only what its lateral friction gives
+  over the patch (~``mu`` times a few cm), far below the planner's ``mu_z`` = 0.1 m: the
+  step ladder's one-hand stances (a single grasp on one side) plan foot yaw moments up to
+  0.46 ``mu_z f_z`` (31 N m at 676 N), the foot spun and the robot fell within 0.35 s.
+  PyBullet's foot hulls reach ~1.4 mm below Talos's sole frames, so the robot is first
+  lifted out of that penetration (along the contact normal): otherwise the first step's
+  impulse (measured 576 and 931 N instead of ~440 N per foot) pops it up and the measured
+  BRLV peaks at 1.5 at ``t = 0``. Slips therefore start at ~1.4 mm (the lift);
 * hands: a ``JOINT_FIXED`` constraint from the hand's contact frame to its planned pose in the
   world, whose ``maxForce`` is the largest force component of the hand's BRLV normaliser
   ``F_max = M+ F_cst + F0`` (its TFM limits); collisions between the hand's links and the
@@ -448,10 +453,13 @@ class Executor:
             p.removeConstraint(cid, physicsClientId=self.client)
 
     def _set_foot_friction(self, contact: ContactState) -> None:
+        """The foot's friction: ``mu_xy`` lateral and ``mu_z`` [m] torsional (module docstring)."""
+        lim = contact.limits
         for li in self._limb_links(contact.limb):
             p.changeDynamics(
-                self.rid, li, lateralFriction=contact.limits.mu_xy, physicsClientId=self.client
-            )
+                self.rid, li, lateralFriction=lim.mu_xy, spinningFriction=lim.mu_z,
+                physicsClientId=self.client,
+            )  # fmt: skip
 
     def _foot_wrench(self, contact: ContactState) -> np.ndarray:
         """Wrench [N, N m] of the environment on the foot, in the planned contact frame."""
