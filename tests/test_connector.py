@@ -21,8 +21,10 @@ from planner.connector import (
     torque_peaks,
 )
 from planner.demos import first_step_key_poses
-from planner.robot import GRAVITY
+from planner.robot import GRAVITY, load_robot
+from planner.sequencer import SequencerConfig, plan
 from planner.statics import optimize_brlv
+from scenes import make_scene
 
 
 def climb_step_key_poses(rung: int = 6):
@@ -210,3 +212,39 @@ def test_released_foot_is_held_while_loaded_then_lifts_to_its_end_pose():
     # the held contact keeps its pose (a hand's remove): no lift-off, load to the end
     held = connect(robot, s0, s1, scene.bodies)
     assert held.lifted == () and held.release == 1.0
+
+
+@cache
+def step_ladder_06_plan():
+    """The step-ladder plan at torque scale 0.6 (as ``brlv-plan --torque-scale 0.6``):
+    22 key poses, two treads."""
+    scene = make_scene("step_ladder")
+    robot = load_robot("talos", 0.6)
+    res = plan(scene, robot, config=SequencerConfig(max_backtracks=50))
+    assert res.success, res.reason
+    return scene, robot, res.plan.states
+
+
+def _largest_joint_step(robot, path) -> float:
+    qs = path.q_samples
+    return max(
+        float(np.abs(pin.difference(robot.model, a, b)[6:]).max())
+        for a, b in itertools.pairwise(qs)
+    )
+
+
+def test_suspend_paths_have_no_joint_jumps():
+    """Every reach -> suspend path of the 0.6 step-ladder plan moves each joint less than
+    0.25 rad between two of its 21 IK samples; with the connector's former IK (warm-started
+    from the previous sample alone, the IK's light damping 1e-6), a free arm jumps to the end
+    key pose's IK branch (0.9-1.3 rad measured)."""
+    scene, robot, states = step_ladder_06_plan()
+    pairs = [(a, b) for a, b in itertools.pairwise(states) if b.phase == "suspend"]
+    assert len(pairs) >= 6
+    steps = [_largest_joint_step(robot, connect(robot, a, b, scene.bodies)) for a, b in pairs]
+    assert max(steps) < 0.25, steps
+    former = {"seeding": "forward", "ik_damping": 1e-6}
+    old = [
+        _largest_joint_step(robot, connect(robot, a, b, scene.bodies, **former)) for a, b in pairs
+    ]
+    assert max(old) > 0.8, old
