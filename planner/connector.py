@@ -453,20 +453,6 @@ class MotionPath:
     lifted: tuple[str, ...] = ()
 
 
-def _unloaded_joints(robot: Robot, loaded: set[str]) -> list[int]:
-    """Velocity indices of the actuated 1-dof joints whose subtree holds none of the
-    ``loaded`` limbs' contact frames: their torque is their gravity torque."""
-    m = robot.model
-    parents = {m.frames[robot.limb(lb).frame_id].parentJoint for lb in loaded}
-    return [
-        m.joints[j].idx_v
-        for j in range(2, m.njoints)
-        if m.joints[j].nv == 1
-        and not robot.locked[m.joints[j].idx_v - 6]
-        and not parents.intersection(m.subtrees[j])
-    ]
-
-
 def connect(
     robot: Robot,
     start: RobotState,
@@ -481,9 +467,6 @@ def connect(
     lift_tol: float = 1e-3,
     seeding: str = "interpolate",
     ik_damping: float = 1e-3,
-    gravity_weight: float = 0.0,
-    gravity_trust_region: float = 0.05,
-    gravity_iterations: int = 80,
 ) -> MotionPath:
     """Whole-body path from key pose ``start`` to key pose ``end`` (module docstring).
 
@@ -504,10 +487,6 @@ def connect(
             alone if that does not converge); ``"forward"``: from the previous one only.
         ik_damping: Tikhonov damping of the IK steps (larger than the IK's default: the
             solution stays near its seed in the null space, module docstring).
-        gravity_weight: weight of the IK's gravity-torque task on the joints whose subtree
-            holds no loaded contact (a swinging or free arm); 0: off.
-        gravity_trust_region: IK trust region [rad] with the gravity task.
-        gravity_iterations: IK iteration cap with the gravity task.
 
     Raises:
         InvalidInput: the two states move more than one limb, or ``samples < 3``.
@@ -577,28 +556,26 @@ def connect(
         return cs, c0 + (c1 - c0) * min(x / rel, 1.0)
 
     kw = dict(max_iterations=ik_iterations, damping=ik_damping)
-    if gravity_weight > 0:
-        held = {c.limb for c, a, b in zip(contacts, load_start, load_end, strict=True) if a or b}
-        kw.update(
-            gravity_joints=_unloaded_joints(robot, held),
-            gravity_weight=gravity_weight,
-            trust_region=gravity_trust_region,
-            max_iterations=max(ik_iterations, gravity_iterations),
-        )
 
     def solve(x, *seeds):
         """The IK from the first seed that converges (else the smallest contact error)."""
         cs, com = tasks(x)
-        best = None
+        best, error = None, None
         for q_init in seeds:
-            ik = solve_ik(robot, cs, com, q_init, bodies, **kw)
-            if not ik.converged:  # finish with the plain IK (damping slows it near singularities)
-                ik = solve_ik(robot, cs, com, ik.q, bodies, max_iterations=ik_iterations)
+            try:
+                ik = solve_ik(robot, cs, com, q_init, bodies, **kw)
+                if not ik.converged:  # finish with the plain IK (damping: slow near singularities)
+                    ik = solve_ik(robot, cs, com, ik.q, bodies, max_iterations=ik_iterations)
+            except PlannerError as e:  # e.g. a target out of reach from this seed's hip
+                error = e
+                continue
             if ik.converged:
                 return ik
             err = max(e[0] for e in ik.contact_errors.values())
             if best is None or err < best[0]:
                 best = (err, ik)
+        if best is None:
+            raise error
         return best[1]
 
     qa, qb = np.asarray(start.q), np.asarray(end.q)
