@@ -135,6 +135,8 @@ class ExecutorConfig:
         balance_hands: with a loaded grasp, the hands realise the impedance's horizontal
             force and the feet only its vertical one (module docstring); ``False``: the feet
             realise all of it.
+        torsional_friction: the feet get the TFM limits' ``mu_z`` as PyBullet's spinning
+            friction (module docstring); ``False``: none (PyBullet's default).
     """
 
     timestep: float = 1e-3
@@ -153,6 +155,7 @@ class ExecutorConfig:
     grasp_approach: float = 0.08
     balance_omega: float = 10.0
     balance_hands: bool = True
+    torsional_friction: bool = True
 
 
 @dataclass(frozen=True)
@@ -455,9 +458,10 @@ class Executor:
     def _set_foot_friction(self, contact: ContactState) -> None:
         """The foot's friction: ``mu_xy`` lateral and ``mu_z`` [m] torsional (module docstring)."""
         lim = contact.limits
+        spin = lim.mu_z if self.config.torsional_friction else 0.0
         for li in self._limb_links(contact.limb):
             p.changeDynamics(
-                self.rid, li, lateralFriction=lim.mu_xy, spinningFriction=lim.mu_z,
+                self.rid, li, lateralFriction=lim.mu_xy, spinningFriction=spin,
                 physicsClientId=self.client,
             )  # fmt: skip
 

@@ -212,3 +212,24 @@ def test_hanging_by_one_hand_measures_the_gravity_wrench():
     assert np.linalg.norm(n) > 300.0  # the moment is large: a wrong frame cannot pass
     np.testing.assert_allclose(wrench[:3], R.T @ f, atol=0.03 * f[2])
     np.testing.assert_allclose(wrench[3:], R.T @ n, atol=0.05 * np.linalg.norm(n))
+
+
+def test_one_hand_stance_stands_with_the_feet_torsional_friction():
+    """The 0.6 step-ladder plan's one-hand stance (left hand, both feet; planned foot yaw
+    moment 31 N m at 676 N, 0.46 ``mu_z f_z``) is held 2 s with the TFM's ``mu_z`` as the
+    feet's spinning friction; with PyBullet's default (none) the foot spins and it falls."""
+    from test_connector import step_ladder_06_plan
+
+    scene, robot, states = step_ladder_06_plan()
+    state = next(
+        s
+        for s in states
+        if s.phase == "remove"
+        and sorted(c.limb for c in s.contacts) == ["left_foot", "left_hand", "right_foot"]
+    )
+    traj = hold_trajectory(robot, state, 2.0)
+    rep = execute(robot, traj, scene.bodies)
+    assert rep.success and not rep.fall, rep.reason
+    assert max(rep.max_slip.values()) < 0.02
+    free = execute(robot, traj, scene.bodies, ExecutorConfig(torsional_friction=False))
+    assert free.fall
