@@ -53,11 +53,16 @@ velocity motors disabled (``VELOCITY_CONTROL`` with zero force) and the torques 
 Contacts:
 
 * feet: the foot links and the scene bodies get friction ``mu`` of the contact
-  (PyBullet multiplies the two bodies' coefficients; the bodies get 1.0). PyBullet's foot
-  hulls reach ~1.4 mm below Talos's sole frames, so the robot is first lifted out of that
-  penetration (along the contact normal): otherwise the first step's impulse (measured 576
-  and 931 N instead of ~440 N per foot) pops it up and the measured BRLV peaks at 1.5 at
-  ``t = 0``. Slips therefore start at ~1.4 mm (the lift);
+  (PyBullet multiplies the two bodies' coefficients; the bodies get 1.0), and the torsional
+  friction ``mu_z`` [m] of the TFM limits (``|n_z| <= mu_z f_z``) as PyBullet's spinning
+  friction. Without it a sole's torsional friction is only what its lateral friction gives
+  over the patch (~``mu`` times a few cm), far below the planner's ``mu_z`` = 0.1 m: the
+  step ladder's one-hand stances (a single grasp on one side) plan foot yaw moments up to
+  0.46 ``mu_z f_z`` (31 N m at 676 N), the foot spun and the robot fell within 0.35 s.
+  PyBullet's foot hulls reach ~1.4 mm below Talos's sole frames, so the robot is first
+  lifted out of that penetration (along the contact normal): otherwise the first step's
+  impulse (measured 576 and 931 N instead of ~440 N per foot) pops it up and the measured
+  BRLV peaks at 1.5 at ``t = 0``. Slips therefore start at ~1.4 mm (the lift);
 * hands: a ``JOINT_FIXED`` constraint from the hand's contact frame to its planned pose in the
   world, whose ``maxForce`` is the largest force component of the hand's BRLV normaliser
   ``F_max = M+ F_cst + F0`` (its TFM limits); collisions between the hand's links and the
@@ -73,8 +78,9 @@ Contacts:
 
 Measurements, at every ``record_every`` steps: applied joint torques [N m]; contact wrenches
 in the planned contact frames [N, N m] (feet: sum of ``p.getContactPoints`` normal and lateral
-forces with their moments about the contact point; hands: ``p.getConstraintState`` forces,
-world axes, as the force on the robot); slip of each contact (distance [m] of its contact
+forces with their moments about the contact point; hands: ``p.getConstraintState``, the
+force on the robot in world axes and the moment about the contact point in the constraint's
+frame, which is the planned contact frame); slip of each contact (distance [m] of its contact
 frame from the planned position; a released contact whose load ends before the motion does,
 see :func:`planner.connector.connect`, is free from then on: ``nan``, and a hand's constraint
 is removed); base position and tilt; the measured BRLV
@@ -129,6 +135,8 @@ class ExecutorConfig:
         balance_hands: with a loaded grasp, the hands realise the impedance's horizontal
             force and the feet only its vertical one (module docstring); ``False``: the feet
             realise all of it.
+        torsional_friction: the feet get the TFM limits' ``mu_z`` as PyBullet's spinning
+            friction (module docstring); ``False``: none (PyBullet's default).
     """
 
     timestep: float = 1e-3
@@ -147,6 +155,7 @@ class ExecutorConfig:
     grasp_approach: float = 0.08
     balance_omega: float = 10.0
     balance_hands: bool = True
+    torsional_friction: bool = True
 
 
 @dataclass(frozen=True)
@@ -447,10 +456,14 @@ class Executor:
             p.removeConstraint(cid, physicsClientId=self.client)
 
     def _set_foot_friction(self, contact: ContactState) -> None:
+        """The foot's friction: ``mu_xy`` lateral and ``mu_z`` [m] torsional (module docstring)."""
+        lim = contact.limits
+        spin = lim.mu_z if self.config.torsional_friction else 0.0
         for li in self._limb_links(contact.limb):
             p.changeDynamics(
-                self.rid, li, lateralFriction=contact.limits.mu_xy, physicsClientId=self.client
-            )
+                self.rid, li, lateralFriction=lim.mu_xy, spinningFriction=spin,
+                physicsClientId=self.client,
+            )  # fmt: skip
 
     def _foot_wrench(self, contact: ContactState) -> np.ndarray:
         """Wrench [N, N m] of the environment on the foot, in the planned contact frame."""
@@ -478,9 +491,11 @@ class Executor:
         w = np.zeros(6)
         state = np.array(p.getConstraintState(cid, physicsClientId=self.client))
         w[: len(state)] = state
-        R = contact.rotation
-        # constraint forces on the robot's link, world axes, about the contact point
-        return np.concatenate([R.T @ w[:3], R.T @ w[3:6]])
+        # on the robot's link: the force in world axes, the moment about the contact point in
+        # the constraint's frame, the planned contact frame (measured: hanging by one hand,
+        # the moment is R^T (c - p) x m g; rotating it by R^T again, as before, gave
+        # (317, 290, -37) N m instead of (-346, -231, -109) N m)
+        return np.concatenate([contact.rotation.T @ w[:3], w[3:6]])
 
     def render(self, width: int = 320, height: int = 240, camera: Camera | None = None):
         """RGB frame (uint8, (height, width, 3)) of the current simulation state."""
