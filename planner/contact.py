@@ -24,6 +24,7 @@ constant vector ``F_cst``: the paper uses 50 N (hands) and 500 N (legs) of norma
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 
 import numpy as np
 
@@ -107,6 +108,31 @@ class TFMLimits:
     def f_max(self) -> np.ndarray:
         """BRLV normaliser ``F_max = M+ F_cst + F0`` [N, N m], shape (6,), contact frame."""
         return self._m_column(1.0) * self.f_cst[2] + self.f0
+
+    @cached_property
+    def f_max_readonly(self) -> np.ndarray:
+        """:meth:`f_max` computed once, read-only [N, N m], shape (6,) (for hot loops)."""
+        arr = self.f_max()
+        arr.setflags(write=False)
+        return arr
+
+    @cached_property
+    def normalised_inequalities(self) -> tuple[np.ndarray, np.ndarray]:
+        """Eq. 3 in the normalised wrench ``x = F / F_max`` with unit-norm rows, computed once.
+
+        Returns:
+            ``(Cn, dn)``, read-only: ``Cn`` shape (11, 6) [-], ``dn`` shape (11,) [-], with
+            ``Cn = diag(1/s) C diag(F_max)`` and ``dn = d / s``, ``s`` the row norms of
+            ``C diag(F_max)`` (``C``, ``d`` from :meth:`inequalities`), so that
+            ``C F <= d`` iff ``Cn x <= dn``.
+        """
+        C, d = self.inequalities()
+        Cf = C * self.f_max_readonly
+        s = np.linalg.norm(Cf, axis=1)
+        Cn, dn = Cf / s[:, None], d / s
+        Cn.setflags(write=False)
+        dn.setflags(write=False)
+        return Cn, dn
 
     def violation(self, wrench: np.ndarray) -> float:
         """Largest violation of Eq. 3 by ``wrench`` [N or N m]; <= 0 when it is satisfied."""

@@ -29,6 +29,7 @@ below ``1e-6 m g`` and inequality violation below ``1e-6`` (normalised units).
 
 from __future__ import annotations
 
+import ctypes
 import time
 import warnings
 from collections.abc import Sequence
@@ -182,13 +183,7 @@ def build_wrench_qp(
             below 1 are kept), e.g. to ramp a contact's load in or out during a motion.
     """
     q = robot.check_configuration(q)
-    if not contacts:
-        raise InvalidInput("contacts", contacts, "at least one contact is needed")
-    limbs = [c.limb for c in contacts]
-    if len(set(limbs)) != len(limbs):
-        raise InvalidInput("contacts", limbs, "each limb may have one contact only")
-    for c in contacts:
-        robot.limb(c.limb)  # raises LimbNotFound
+    _check_contacts(robot, contacts)
     model = robot.model
     data = data if data is not None else robot.data  # scratch, not thread-safe
     k = len(contacts)
@@ -200,54 +195,88 @@ def build_wrench_qp(
         if g.shape != (model.nv,) or not np.all(np.isfinite(g)):
             raise InvalidInput("generalized_force", g.shape, f"expected finite ({model.nv},)")
     JT = J.transpose(2, 0, 1).reshape(model.nv, 6 * k)  # (nv, 6k): column block i = J_i^T
-    f_max = np.concatenate([c.limits.f_max() for c in contacts])
+    f_max = np.concatenate([c.limits.f_max_readonly for c in contacts])
     D = JT * f_max  # maps x to J^T F
     A_base, g_base = JT[:6], g[:6]
     JT_act, g_act = JT[6:], g[6:]
     w = 1.0 / robot.tau_max
     Dt = D[6:] * w[:, None]  # normalised torque map: tau/tau_max = g_act*w - Dt x
-    P = 2.0 * (np.eye(6 * k) + torque_weight * Dt.T @ Dt)
-    qv = -2.0 * torque_weight * Dt.T @ (g_act * w)
-    # Eq. 3 in normalised variables: C (f_max x) <= d, scaled by the row norm
-    G_blocks, h_blocks = [], []
-    for i, c in enumerate(contacts):
-        C, d = c.limits.inequalities()
-        Ci = np.zeros((C.shape[0], 6 * k))
-        Ci[:, 6 * i : 6 * i + 6] = C * c.limits.f_max()
-        s = np.linalg.norm(Ci, axis=1)
-        G_blocks.append(Ci / s[:, None])
-        h_blocks.append(d / s)
-    ub = np.full(6 * k, np.inf)
-    if torque_limits:
-        # joints that no contact loads have constant torque; checked after the solve
-        loaded = np.any(np.abs(Dt) > 1e-12, axis=1)
-        G_blocks += [-Dt[loaded], Dt[loaded]]
-        h_blocks += [1.0 - (g_act * w)[loaded], 1.0 + (g_act * w)[loaded]]
-        ub[:] = 1.0
+    P, qv = _objective(Dt, g_act * w, torque_weight)
+    G, h = _inequalities(contacts, Dt, g_act * w, torque_limits)
+    lb, ub = _box(k, torque_limits, wrench_bounds)
+    scale_eq = 1.0 / (robot.mass * GRAVITY)
+    problem = qpsolvers.Problem(
+        P=P, q=qv, G=G, h=h, A=D[:6] * scale_eq, b=g_base * scale_eq, lb=lb, ub=ub
+    )
+    return WrenchQP(
+        problem, f_max, g_base, A_base, g_act, JT_act, tuple(contacts), torque_limits, J
+    )
+
+
+def _check_contacts(robot: Robot, contacts: Sequence[ContactState]) -> None:
+    """Raise ``InvalidInput`` (none, or a limb twice) or ``LimbNotFound``."""
+    if not contacts:
+        raise InvalidInput("contacts", contacts, "at least one contact is needed")
+    limbs = [c.limb for c in contacts]
+    if len(set(limbs)) != len(limbs):
+        raise InvalidInput("contacts", limbs, "each limb may have one contact only")
+    for c in contacts:
+        robot.limb(c.limb)  # raises LimbNotFound
+
+
+def _objective(Dt: np.ndarray, tau_g: np.ndarray, torque_weight: float):
+    """``P = 2 (I + w Dt^T Dt)`` (6k, 6k) and ``q = -2 w Dt^T tau_g`` (6k,) of the QP [-].
+
+    ``Dt`` (nu, 6k) maps the normalised wrenches to normalised torques, ``tau_g`` (nu,) is
+    the normalised gravity torque. The identity is added in place on the diagonal: the same
+    values as ``2.0 * (np.eye(n) + M)`` (adding 0.0 elsewhere is exact).
+    """
+    M = torque_weight * Dt.T @ Dt
+    n = M.shape[0]
+    M.flat[:: n + 1] += 1.0
+    M *= 2.0
+    return M, -2.0 * torque_weight * Dt.T @ tau_g
+
+
+def _inequalities(
+    contacts: Sequence[ContactState], Dt: np.ndarray, tau_g: np.ndarray, torque_limits: bool
+) -> tuple[np.ndarray, np.ndarray]:
+    """``G x <= h`` [-]: Eq. 3 of every contact (unit-norm rows,
+    :attr:`TFMLimits.normalised_inequalities`), then, with ``torque_limits``, Eq. 2 as
+    ``-Dt x <= 1 - tau_g`` and ``Dt x <= 1 + tau_g`` for the joints some contact loads
+    (the others have a constant torque, checked after the solve)."""
+    blocks = [c.limits.normalised_inequalities for c in contacts]
+    n_contact = sum(len(d) for _, d in blocks)
+    loaded = np.any(np.abs(Dt) > 1e-12, axis=1) if torque_limits else np.zeros(0, bool)
+    n_tau = int(np.count_nonzero(loaded))
+    G = np.zeros((n_contact + 2 * n_tau, Dt.shape[1]))
+    h = np.empty(n_contact + 2 * n_tau)
+    row = 0
+    for i, (Cn, dn) in enumerate(blocks):
+        G[row : row + len(dn), 6 * i : 6 * i + 6] = Cn
+        h[row : row + len(dn)] = dn
+        row += len(dn)
+    if n_tau:
+        Dl, tl = Dt[loaded], tau_g[loaded]
+        np.negative(Dl, out=G[row : row + n_tau])
+        G[row + n_tau :] = Dl
+        np.subtract(1.0, tl, out=h[row : row + n_tau])
+        np.add(1.0, tl, out=h[row + n_tau :])
+    return G, h
+
+
+def _box(k: int, torque_limits: bool, wrench_bounds: np.ndarray | None):
+    """Box bounds ``(lb, ub)`` (6k,) [-] of the normalised wrenches, or ``(None, None)``."""
+    ub = np.full(6 * k, 1.0 if torque_limits else np.inf)
     if wrench_bounds is not None:
         u = np.clip(np.asarray(wrench_bounds, dtype=float).reshape(k), 0.0, 1.0)
         if not torque_limits:
             u = np.where(u < 1.0 - 1e-9, u, np.inf)
         ub = np.minimum(ub, np.repeat(u, 6))
-    if np.any(np.isfinite(ub)):
-        ub = np.where(np.isfinite(ub), ub, 1e6)  # solvers want finite boxes
-        lb = -ub
-    else:
-        lb = ub = None
-    scale_eq = 1.0 / (robot.mass * GRAVITY)
-    problem = qpsolvers.Problem(
-        P=P,
-        q=qv,
-        G=np.vstack(G_blocks),
-        h=np.concatenate(h_blocks),
-        A=D[:6] * scale_eq,
-        b=g_base * scale_eq,
-        lb=lb,
-        ub=ub,
-    )
-    return WrenchQP(
-        problem, f_max, g_base, A_base, g_act, JT_act, tuple(contacts), torque_limits, J
-    )
+    if not np.any(np.isfinite(ub)):
+        return None, None
+    ub = np.where(np.isfinite(ub), ub, 1e6)  # solvers want finite boxes
+    return -ub, ub
 
 
 _SPARSE_SOLVERS = ("osqp", "scs", "clarabel", "piqp", "highs", "qpalm")
@@ -267,33 +296,64 @@ def _sparse(problem: qpsolvers.Problem) -> qpsolvers.Problem:
     )
 
 
+def _daqp(problem: qpsolvers.Problem) -> np.ndarray | None:
+    """``qpsolvers.solve_problem(problem, "daqp")`` without its wrapper (~15 us a call).
+
+    The arrays qpsolvers would hand to ``daqp.solve``: rows ``[box; G; A]`` with upper bounds
+    ``[ub; h; b]``, lower bounds ``[lb; -1e30; -1e30]`` and sense 5 (equality) on the ``A``
+    rows, so the same ``x`` bit for bit (``tests/test_statics.py``).
+
+    Returns:
+        x (n,), or ``None`` when DAQP reports no solution.
+    """
+    import daqp  # present whenever qpsolvers lists "daqp"
+
+    G, h, A, b = problem.G, problem.h, problem.A, problem.b
+    n_box = 0 if problem.ub is None else len(problem.ub)
+    n_ineq = len(h)
+    upper = np.empty(n_box + n_ineq + len(b))
+    lower = np.full(len(upper), -1e30)
+    if n_box:
+        upper[:n_box] = problem.ub
+        lower[:n_box] = problem.lb
+    upper[n_box : n_box + n_ineq] = h
+    upper[n_box + n_ineq :] = b
+    sense = np.zeros(len(upper), dtype=ctypes.c_int)
+    sense[n_box + n_ineq :] = 5
+    x, _, exitflag, _ = daqp.solve(problem.P, problem.q, np.vstack((G, A)), upper, lower, sense)
+    return x if exitflag > 0 else None
+
+
 def _solve(qp: WrenchQP, solver: str) -> tuple[np.ndarray | None, float]:
     opts = _SOLVER_OPTIONS.get(solver, {})
     t0 = time.perf_counter()
     try:
-        problem = _sparse(qp.problem) if solver in _SPARSE_SOLVERS else qp.problem
-        with warnings.catch_warnings():  # osqp's pending change of a default, not ours
-            warnings.simplefilter("ignore", PendingDeprecationWarning)
-            sol = qpsolvers.solve_problem(problem, solver=solver, **opts)
-        x = sol.x if sol.found else None
+        if solver == "daqp":
+            x = _daqp(qp.problem)
+        else:
+            problem = _sparse(qp.problem) if solver in _SPARSE_SOLVERS else qp.problem
+            with warnings.catch_warnings():  # osqp's pending change of a default, not ours
+                warnings.simplefilter("ignore", PendingDeprecationWarning)
+                sol = qpsolvers.solve_problem(problem, solver=solver, **opts)
+            x = sol.x if sol.found else None
     except Exception:  # a backend error is a failed solve; the caller decides what it means
         x = None
     return x, time.perf_counter() - t0
 
 
 def _violation(problem: qpsolvers.Problem, x: np.ndarray) -> float:
-    v = float(np.max(problem.G @ x - problem.h))
+    v = float((problem.G @ x - problem.h).max())
     if problem.lb is not None:
-        v = max(v, float(np.max(problem.lb - x)), float(np.max(x - problem.ub)))
+        v = max(v, float((problem.lb - x).max()), float((x - problem.ub).max()))
     return v
 
 
 def _check(qp: WrenchQP, x: np.ndarray | None, robot: Robot) -> tuple[bool, float, float]:
     """Independent residual checks of a candidate solution: (ok, eq residual [N], violation)."""
-    if x is None or not np.all(np.isfinite(x)):
+    if x is None or not np.isfinite(x).all():
         return False, np.inf, np.inf
     F = x * qp.f_max
-    eq = float(np.max(np.abs(qp.A_base @ F - qp.g_base)))
+    eq = float(np.abs(qp.A_base @ F - qp.g_base).max())
     viol = _violation(qp.problem, x)
     ok = eq <= EQ_TOL * robot.mass * GRAVITY and viol <= INEQ_TOL
     return ok, eq, viol

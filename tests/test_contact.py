@@ -74,3 +74,25 @@ def test_round_trip_dict():
     assert back.bilateral
     with pytest.raises(InvalidInput, match="unknown keys"):
         TFMLimits.from_dict({**lim.to_dict(), "mu": 1})
+
+
+@pytest.mark.parametrize(
+    "lim",
+    [
+        TFMLimits(),
+        TFMLimits(mu_xy=0.5, mu_z=0.07, l_x=0.1, l_y=0.03, bilateral=True),
+        TFMLimits(f0=F0_HAND_LADDER, f_cst=F_CST_HAND),
+    ],
+)
+def test_cached_normalised_rows_equal_the_formula(lim):
+    """The cached F_max and unit-norm Eq. 3 rows equal C diag(F_max) / |row|, bit for bit."""
+    np.testing.assert_array_equal(lim.f_max_readonly, lim.f_max())
+    C, d = lim.inequalities()
+    Cf = C * lim.f_max()
+    s = np.linalg.norm(Cf, axis=1)
+    Cn, dn = lim.normalised_inequalities
+    np.testing.assert_array_equal(Cn, Cf / s[:, None])
+    np.testing.assert_array_equal(dn, d / s)
+    for arr in (lim.f_max_readonly, Cn, dn):
+        assert not arr.flags.writeable
+    assert lim.normalised_inequalities is lim.normalised_inequalities  # computed once

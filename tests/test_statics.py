@@ -3,6 +3,7 @@
 import numpy as np
 import pinocchio as pin
 import pytest
+import qpsolvers
 from conftest import stance_at
 
 from planner.contact import TFMLimits
@@ -122,3 +123,100 @@ def test_g1_stance(g1):
     contacts = stance_at(g1, q, ["right_foot", "left_foot"])
     sol = optimize_brlv(g1, q, contacts, "quadprog")
     assert check_state(g1, q, contacts, sol.wrenches, sol.tau).ok()
+
+
+def _reference_build(robot, q, contacts, torque_weight, torque_limits, wrench_bounds):
+    """The wrench QP's arrays built the plain way: (P, q, G, h, A, b, lb, ub)."""
+    k = len(contacts)
+    d = robot.model.createData()
+    pin.computeJointJacobians(robot.model, d, q)
+    pin.updateFramePlacements(robot.model, d)
+    JT = np.hstack(
+        [
+            pin.getFrameJacobian(robot.model, d, robot.limb(c.limb).frame_id, pin.LOCAL).T
+            for c in contacts
+        ]
+    )
+    g = pin.computeGeneralizedGravity(robot.model, d, q)
+    f_max = np.concatenate([c.limits.f_max() for c in contacts])
+    D = JT * f_max
+    w = 1.0 / robot.tau_max
+    Dt = D[6:] * w[:, None]
+    P = 2.0 * (np.eye(6 * k) + torque_weight * Dt.T @ Dt)
+    qv = -2.0 * torque_weight * Dt.T @ (g[6:] * w)
+    Gs, hs = [], []
+    for i, c in enumerate(contacts):
+        C, dd = c.limits.inequalities()
+        Ci = np.zeros((C.shape[0], 6 * k))
+        Ci[:, 6 * i : 6 * i + 6] = C * c.limits.f_max()
+        s = np.linalg.norm(Ci, axis=1)
+        Gs.append(Ci / s[:, None])
+        hs.append(dd / s)
+    ub = np.full(6 * k, np.inf)
+    if torque_limits:
+        loaded = np.any(np.abs(Dt) > 1e-12, axis=1)
+        Gs += [-Dt[loaded], Dt[loaded]]
+        hs += [1.0 - (g[6:] * w)[loaded], 1.0 + (g[6:] * w)[loaded]]
+        ub[:] = 1.0
+    if wrench_bounds is not None:
+        u = np.clip(np.asarray(wrench_bounds, dtype=float), 0.0, 1.0)
+        if not torque_limits:
+            u = np.where(u < 1.0 - 1e-9, u, np.inf)
+        ub = np.minimum(ub, np.repeat(u, 6))
+    lb = None
+    if np.any(np.isfinite(ub)):
+        ub = np.where(np.isfinite(ub), ub, 1e6)
+        lb = -ub
+    else:
+        ub = None
+    m_g = robot.mass * 9.81
+    return P, qv, np.vstack(Gs), np.concatenate(hs), D[:6] / m_g, g[:6] / m_g, lb, ub
+
+
+@pytest.mark.parametrize("torque_limits", [True, False])
+@pytest.mark.parametrize("bounds", [None, (1.0, 0.4, 0.0, 1.0)])
+@pytest.mark.parametrize("weight", [1.0, 0.7])
+def test_build_equals_the_plain_construction(talos, torque_limits, bounds, weight):
+    """build_wrench_qp (cached Eq. 3 rows, in-place assembly) equals the plain construction
+    to 1e-12 (P, q, G, h, A, b, lb, ub)."""
+    q, contacts = _four_contact_state(talos)
+    q = q.copy()
+    q[7:] += 0.05 * np.random.default_rng(1).normal(size=len(q) - 7)
+    qp = build_wrench_qp(
+        talos,
+        q,
+        contacts,
+        torque_weight=weight,
+        torque_limits=torque_limits,
+        wrench_bounds=bounds,
+    )
+    pb = qp.problem
+    want = _reference_build(talos, q, contacts, weight, torque_limits, bounds)
+    for name, got, ref in zip("P q G h A b lb ub".split(), pb.unpack_as_dense(), want, strict=True):
+        if ref is None:
+            assert got is None, name
+        else:
+            np.testing.assert_allclose(got, ref, rtol=0, atol=1e-12, err_msg=name)
+
+
+@pytest.mark.skipif("daqp" not in qpsolvers.available_solvers, reason="daqp not installed")
+@pytest.mark.parametrize("torque_limits", [True, False])
+def test_direct_daqp_call_equals_qpsolvers(talos, torque_limits):
+    """The direct DAQP call returns qpsolvers' x bit for bit (with and without box bounds,
+    and None for both when the QP is infeasible)."""
+    from planner.statics import _daqp
+
+    q, contacts = _four_contact_state(talos)
+    rng = np.random.default_rng(2)
+    for _ in range(5):
+        qk = q.copy()
+        qk[7:] += 0.05 * rng.normal(size=len(q) - 7)
+        pb = build_wrench_qp(talos, qk, contacts, torque_limits=torque_limits).problem
+        assert (pb.lb is None) == (not torque_limits)
+        ref = qpsolvers.solve_problem(pb, solver="daqp")
+        assert ref.found
+        np.testing.assert_array_equal(_daqp(pb), ref.x)
+    q1 = np.array(talos.q_reference)
+    pb = build_wrench_qp(talos, q1, stance_at(talos, q1, ["right_foot"])).problem
+    assert not qpsolvers.solve_problem(pb, solver="daqp").found
+    assert _daqp(pb) is None
