@@ -26,6 +26,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from functools import cached_property
 from types import MappingProxyType
 
 import numpy as np
@@ -40,6 +41,9 @@ def _ro(a) -> np.ndarray:
     arr = np.array(a, dtype=float)
     arr.setflags(write=False)
     return arr
+
+
+_ZERO3 = _ro(np.zeros(3))  # force and moment of a limb without contact, shared read-only
 
 
 @dataclass(frozen=True)
@@ -90,16 +94,28 @@ class BRLV:
     tau_all: np.ndarray
     joint_names: tuple[str, ...]
 
-    @property
+    @cached_property
     def max_abs(self) -> float:
-        """``max |BRLV|`` over every joint torque and every contact force and moment [-]."""
-        values = [np.max(np.abs(self.tau_all))] if self.tau_all.size else [0.0]
-        values += [max(np.max(np.abs(lb.f)), np.max(np.abs(lb.n))) for lb in self.limbs.values()]
+        """``max |BRLV|`` over every joint torque and every contact force and moment [-]
+        (computed once: the arrays are read-only)."""
+        values = [np.abs(self.tau_all).max()] if self.tau_all.size else [0.0]
+        values += [max(np.abs(lb.f).max(), np.abs(lb.n).max()) for lb in self.limbs.values()]
         return float(max(values))
 
-    @property
+    @cached_property
+    def elements(self) -> np.ndarray:
+        """Every element once, read-only, shape (nu + 6 n_limbs,) [-]: ``tau_all``, then
+        ``f`` and ``n`` of each limb in the order of ``limbs``."""
+        parts = [self.tau_all]
+        for lb in self.limbs.values():
+            parts += [lb.f, lb.n]
+        out = np.concatenate(parts)
+        out.setflags(write=False)
+        return out
+
+    @cached_property
     def norm(self) -> float:
-        """The BRLV norm (module docstring) [-]."""
+        """The BRLV norm (module docstring) [-] (computed once)."""
         s = float(self.tau_all @ self.tau_all)
         s += sum(float(lb.f @ lb.f + lb.n @ lb.n) for lb in self.limbs.values())
         return float(np.sqrt(s))
@@ -145,20 +161,22 @@ def compute_brlv(
     """
     tau = np.asarray(tau, dtype=float)
     wrenches = np.asarray(wrenches, dtype=float).reshape(len(contacts), 6)
-    tau_n = tau / robot.tau_max
+    tau_n = tau / robot.tau_max  # a new array, owned here
+    tau_n.setflags(write=False)
     by_limb = {c.limb: (c, w) for c, w in zip(contacts, wrenches, strict=True)}
     loads = {}
     for name, limb in robot.limbs.items():
         if name in by_limb:
             c, w = by_limb[name]
-            wn = w / c.limits.f_max()
+            wn = w / c.limits.f_max_readonly  # new, made read-only: f and n are its views
+            wn.setflags(write=False)
             f, n, contact = wn[:3], wn[3:], True
         else:
-            f, n, contact = np.zeros(3), np.zeros(3), False
-        loads[name] = LimbLoad(
-            name, limb.joints, _ro(tau_n[limb.tau_indices]), _ro(f), _ro(n), contact
-        )
-    return BRLV(MappingProxyType(loads), _ro(tau_n), robot.joint_names)
+            f, n, contact = _ZERO3, _ZERO3, False
+        chain = tau_n[limb.tau_indices]  # fancy indexing: a new array
+        chain.setflags(write=False)
+        loads[name] = LimbLoad(name, limb.joints, chain, f, n, contact)
+    return BRLV(MappingProxyType(loads), tau_n, robot.joint_names)
 
 
 def brlv_wrenches(

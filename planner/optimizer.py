@@ -216,11 +216,7 @@ def _clip(v: np.ndarray, n: float) -> np.ndarray:
 
 def merit(brlv, penalty: float) -> float:
     """Line-search merit of a state: ``norm^2 + penalty * sum(max(0, |e| - 1)^2)`` [-]."""
-    over = [np.maximum(np.abs(brlv.tau_all) - 1.0, 0.0)]
-    over += [
-        np.maximum(np.abs(np.concatenate([lb.f, lb.n])) - 1.0, 0.0) for lb in brlv.limbs.values()
-    ]
-    v = np.concatenate(over)
+    v = np.maximum(np.abs(brlv.elements) - 1.0, 0.0)
     return float(brlv.norm**2 + penalty * v @ v)
 
 

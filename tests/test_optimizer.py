@@ -124,3 +124,39 @@ def test_free_limb_is_held_where_it_was(balance):
     moved = start.actInv(d.oMf[fid])
     assert np.linalg.norm(moved.translation) < 5e-3
     assert np.linalg.norm(pin.log3(moved.rotation)) < np.deg2rad(1.0)
+
+
+def test_balance_table_is_unchanged(balance):
+    """The ladder balance's table (README, issue 2): 15 iterations, 33 evaluations, iteration
+    0 infeasible, feasible from iteration 1, max|BRLV| 1.000, BRLV norm 2.535 (the speed-ups
+    of the IK, collision and wrench QP must not change it)."""
+    *_, result = balance
+    assert (result.iterations, result.evaluations) == (15, 33)
+    assert not result.history[0].feasible and result.first_feasible_iteration == 1
+    assert round(result.state.brlv_max, 3) == 1.0
+    assert round(result.state.brlv.norm, 3) == 2.535
+
+
+def test_cached_brlv_values_equal_the_plain_formulas(balance):
+    """merit, max|BRLV|, the norm and the stacked elements (computed once per BRLV) equal
+    their plain definitions exactly, and the BRLV arrays are read-only."""
+    from planner.optimizer import merit
+
+    *_, result = balance
+    b = result.state.brlv
+    parts = [b.tau_all]
+    for lb in b.limbs.values():
+        parts += [lb.f, lb.n]
+    allv = np.concatenate(parts)
+    np.testing.assert_array_equal(b.elements, allv)
+    assert b.max_abs == float(np.max(np.abs(allv)))
+    s = float(b.tau_all @ b.tau_all) + sum(
+        float(lb.f @ lb.f + lb.n @ lb.n) for lb in b.limbs.values()
+    )
+    assert b.norm == float(np.sqrt(s))
+    over = np.maximum(np.abs(allv) - 1.0, 0.0)
+    assert merit(b, 1e4) == float(b.norm**2 + 1e4 * over @ over)
+    for arr in [b.tau_all, b.elements] + [
+        a for lb in b.limbs.values() for a in (lb.tau, lb.f, lb.n)
+    ]:
+        assert not arr.flags.writeable
