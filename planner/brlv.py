@@ -207,6 +207,18 @@ def brlv_wrenches(
     for i, c in enumerate(contacts):
         load = brlv.limbs[c.limb]
         J = jacobians[i][:, 6 + robot.limb(c.limb).tau_indices]  # (6, n) chain columns
-        out[i] = gamma * np.linalg.pinv(J.T, rcond=1e-6) @ load.tau
-        out[i] += np.concatenate([load.f, load.n])
+        out[i] = gamma * pseudo_inverse(J.T, 1e-6) @ load.tau
+        out[i, :3] += load.f
+        out[i, 3:] += load.n
     return out
+
+
+def pseudo_inverse(a: np.ndarray, rcond: float) -> np.ndarray:
+    """Moore-Penrose pseudo-inverse ``V diag(1/s) U^T`` of ``a`` (m, n) -> (n, m), singular
+    values ``s <= rcond * max(s)`` dropped: the values of ``np.linalg.pinv(a, rcond)``
+    (same SVD and products) without its wrapper's checks (~10 us a call)."""
+    u, s, vt = np.linalg.svd(a, full_matrices=False)
+    large = s > rcond * s.max()
+    inv = np.zeros_like(s)
+    np.divide(1.0, s, out=inv, where=large)
+    return vt.T @ (inv[:, None] * u.T)

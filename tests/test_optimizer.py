@@ -160,3 +160,16 @@ def test_cached_brlv_values_equal_the_plain_formulas(balance):
         a for lb in b.limbs.values() for a in (lb.tau, lb.f, lb.n)
     ]:
         assert not arr.flags.writeable
+
+
+def test_pseudo_inverse_equals_numpy_pinv():
+    """brlv.pseudo_inverse returns np.linalg.pinv's values bit for bit (full rank, rank
+    deficient, wide and tall)."""
+    from planner.brlv import pseudo_inverse
+
+    rng = np.random.default_rng(3)
+    mats = [rng.normal(size=(6, 6)), rng.normal(size=(9, 6)), rng.normal(size=(6, 9))]
+    low = rng.normal(size=(9, 2)) @ rng.normal(size=(2, 6))  # rank 2
+    mats += [low, np.eye(6)[:, :5] * [1, 1e-9, 1, 1, 1], np.zeros((6, 6))]
+    for a in mats:
+        np.testing.assert_array_equal(pseudo_inverse(a, 1e-6), np.linalg.pinv(a, rcond=1e-6))
