@@ -32,6 +32,7 @@ from __future__ import annotations
 import ctypes
 import time
 import warnings
+from collections import OrderedDict
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -87,6 +88,8 @@ class WrenchQP:
         contacts: the contacts in variable order.
         torque_limits: whether Eq. 2 and the BRLV bound are in the problem.
         jacobians: contact Jacobians (LOCAL), shape (k, 6, nv).
+        stacked: ``[G; A]`` of ``problem`` as one array (``G`` and ``A`` are its views), for
+            the direct DAQP call; ``None`` if not built that way.
     """
 
     problem: qpsolvers.Problem
@@ -98,6 +101,7 @@ class WrenchQP:
     contacts: tuple[ContactState, ...]
     torque_limits: bool
     jacobians: np.ndarray
+    stacked: np.ndarray | None = None
 
 
 @dataclass(frozen=True)
@@ -195,22 +199,70 @@ def build_wrench_qp(
         if g.shape != (model.nv,) or not np.all(np.isfinite(g)):
             raise InvalidInput("generalized_force", g.shape, f"expected finite ({model.nv},)")
     JT = J.transpose(2, 0, 1).reshape(model.nv, 6 * k)  # (nv, 6k): column block i = J_i^T
-    f_max = np.concatenate([c.limits.f_max_readonly for c in contacts])
+    blocks = _contact_blocks(contacts)
+    f_max = blocks.f_max
     D = JT * f_max  # maps x to J^T F
     A_base, g_base = JT[:6], g[:6]
     JT_act, g_act = JT[6:], g[6:]
     w = 1.0 / robot.tau_max
     Dt = D[6:] * w[:, None]  # normalised torque map: tau/tau_max = g_act*w - Dt x
     P, qv = _objective(Dt, g_act * w, torque_weight)
-    G, h = _inequalities(contacts, Dt, g_act * w, torque_limits)
-    lb, ub = _box(k, torque_limits, wrench_bounds)
+    GA, h = _inequalities(blocks, Dt, g_act * w, torque_limits)
+    G, A = GA[: len(h)], GA[len(h) :]
     scale_eq = 1.0 / (robot.mass * GRAVITY)
-    problem = qpsolvers.Problem(
-        P=P, q=qv, G=G, h=h, A=D[:6] * scale_eq, b=g_base * scale_eq, lb=lb, ub=ub
-    )
+    np.multiply(D[:6], scale_eq, out=A)  # Eq. 1 in units of m g
+    lb, ub = _box(k, torque_limits, wrench_bounds)
+    problem = qpsolvers.Problem(P=P, q=qv, G=G, h=h, A=A, b=g_base * scale_eq, lb=lb, ub=ub)
     return WrenchQP(
-        problem, f_max, g_base, A_base, g_act, JT_act, tuple(contacts), torque_limits, J
+        problem, f_max, g_base, A_base, g_act, JT_act, tuple(contacts), torque_limits, J, GA
     )
+
+
+@dataclass(frozen=True)
+class _ContactBlocks:
+    """What the wrench QP takes from its contacts alone, read-only: ``f_max`` (6k,) [N, N m],
+    Eq. 3 as ``G x <= h`` in the normalised wrenches (rows of
+    :attr:`TFMLimits.normalised_inequalities` on the diagonal), ``G`` (m, 6k), ``h`` (m,)."""
+
+    contacts: tuple[ContactState, ...]
+    f_max: np.ndarray
+    G: np.ndarray
+    h: np.ndarray
+
+
+_BLOCKS: OrderedDict = OrderedDict()
+
+
+def _contact_blocks(contacts: Sequence[ContactState]) -> _ContactBlocks:
+    """The :class:`_ContactBlocks` of ``contacts``, kept for the last few contact tuples.
+
+    Keyed by the contacts' identities (``ContactState`` and its limits are frozen, their
+    arrays read-only) and checked with ``is`` against the kept contacts, as
+    :func:`planner.ik.collision_checker` does: the optimizer solves ~34 QPs on one stance.
+    """
+    key = tuple(id(c) for c in contacts)
+    hit = _BLOCKS.get(key)
+    if hit is not None and all(a is b for a, b in zip(hit.contacts, contacts, strict=True)):
+        _BLOCKS.move_to_end(key)
+        return hit
+    rows = [c.limits.normalised_inequalities for c in contacts]
+    G = np.zeros((sum(len(d) for _, d in rows), 6 * len(contacts)))
+    start = 0
+    for i, (Cn, dn) in enumerate(rows):
+        G[start : start + len(dn), 6 * i : 6 * i + 6] = Cn
+        start += len(dn)
+    out = _ContactBlocks(
+        tuple(contacts),
+        np.concatenate([c.limits.f_max_readonly for c in contacts]),
+        G,
+        np.concatenate([dn for _, dn in rows]),
+    )
+    for arr in (out.f_max, out.G, out.h):
+        arr.setflags(write=False)
+    _BLOCKS[key] = out
+    while len(_BLOCKS) > 16:
+        _BLOCKS.popitem(last=False)
+    return out
 
 
 def _check_contacts(robot: Robot, contacts: Sequence[ContactState]) -> None:
@@ -239,34 +291,39 @@ def _objective(Dt: np.ndarray, tau_g: np.ndarray, torque_weight: float):
 
 
 def _inequalities(
-    contacts: Sequence[ContactState], Dt: np.ndarray, tau_g: np.ndarray, torque_limits: bool
+    blocks: _ContactBlocks, Dt: np.ndarray, tau_g: np.ndarray, torque_limits: bool
 ) -> tuple[np.ndarray, np.ndarray]:
-    """``G x <= h`` [-]: Eq. 3 of every contact (unit-norm rows,
-    :attr:`TFMLimits.normalised_inequalities`), then, with ``torque_limits``, Eq. 2 as
-    ``-Dt x <= 1 - tau_g`` and ``Dt x <= 1 + tau_g`` for the joints some contact loads
-    (the others have a constant torque, checked after the solve)."""
-    blocks = [c.limits.normalised_inequalities for c in contacts]
-    n_contact = sum(len(d) for _, d in blocks)
-    loaded = np.any(np.abs(Dt) > 1e-12, axis=1) if torque_limits else np.zeros(0, bool)
+    """``G x <= h`` [-]: Eq. 3 of every contact (``blocks``), then, with ``torque_limits``,
+    Eq. 2 as ``-Dt x <= 1 - tau_g`` and ``Dt x <= 1 + tau_g`` for the joints some contact
+    loads (the others have a constant torque, checked after the solve).
+
+    Returns:
+        ``GA`` (m + 6, 6k): ``G`` then 6 rows left for the caller's Eq. 1 matrix ``A``, so
+        that DAQP gets ``[G; A]`` without a copy; ``h`` (m,).
+    """
+    row = len(blocks.h)
+    loaded = np.abs(Dt).max(axis=1) > 1e-12 if torque_limits else np.zeros(0, bool)
     n_tau = int(np.count_nonzero(loaded))
-    G = np.zeros((n_contact + 2 * n_tau, Dt.shape[1]))
-    h = np.empty(n_contact + 2 * n_tau)
-    row = 0
-    for i, (Cn, dn) in enumerate(blocks):
-        G[row : row + len(dn), 6 * i : 6 * i + 6] = Cn
-        h[row : row + len(dn)] = dn
-        row += len(dn)
+    GA = np.empty((row + 2 * n_tau + 6, Dt.shape[1]))
+    h = np.empty(row + 2 * n_tau)
+    GA[:row] = blocks.G
+    h[:row] = blocks.h
     if n_tau:
         Dl, tl = Dt[loaded], tau_g[loaded]
-        np.negative(Dl, out=G[row : row + n_tau])
-        G[row + n_tau :] = Dl
+        np.negative(Dl, out=GA[row : row + n_tau])
+        GA[row + n_tau : row + 2 * n_tau] = Dl
         np.subtract(1.0, tl, out=h[row : row + n_tau])
         np.add(1.0, tl, out=h[row + n_tau :])
-    return G, h
+    return GA, h
 
 
 def _box(k: int, torque_limits: bool, wrench_bounds: np.ndarray | None):
     """Box bounds ``(lb, ub)`` (6k,) [-] of the normalised wrenches, or ``(None, None)``."""
+    if wrench_bounds is None:  # the common case, same values as below
+        if not torque_limits:
+            return None, None
+        ub = np.ones(6 * k)
+        return -ub, ub
     ub = np.full(6 * k, 1.0 if torque_limits else np.inf)
     if wrench_bounds is not None:
         u = np.clip(np.asarray(wrench_bounds, dtype=float).reshape(k), 0.0, 1.0)
@@ -296,12 +353,13 @@ def _sparse(problem: qpsolvers.Problem) -> qpsolvers.Problem:
     )
 
 
-def _daqp(problem: qpsolvers.Problem) -> np.ndarray | None:
+def _daqp(problem: qpsolvers.Problem, stacked: np.ndarray | None = None) -> np.ndarray | None:
     """``qpsolvers.solve_problem(problem, "daqp")`` without its wrapper (~15 us a call).
 
     The arrays qpsolvers would hand to ``daqp.solve``: rows ``[box; G; A]`` with upper bounds
     ``[ub; h; b]``, lower bounds ``[lb; -1e30; -1e30]`` and sense 5 (equality) on the ``A``
-    rows, so the same ``x`` bit for bit (``tests/test_statics.py``).
+    rows, so the same ``x`` bit for bit (``tests/test_statics.py``). ``stacked``, if given,
+    is ``[G; A]`` as one array (:attr:`WrenchQP.stacked`).
 
     Returns:
         x (n,), or ``None`` when DAQP reports no solution.
@@ -320,7 +378,8 @@ def _daqp(problem: qpsolvers.Problem) -> np.ndarray | None:
     upper[n_box + n_ineq :] = b
     sense = np.zeros(len(upper), dtype=ctypes.c_int)
     sense[n_box + n_ineq :] = 5
-    x, _, exitflag, _ = daqp.solve(problem.P, problem.q, np.vstack((G, A)), upper, lower, sense)
+    GA = np.vstack((G, A)) if stacked is None else stacked
+    x, _, exitflag, _ = daqp.solve(problem.P, problem.q, GA, upper, lower, sense)
     return x if exitflag > 0 else None
 
 
@@ -329,7 +388,7 @@ def _solve(qp: WrenchQP, solver: str) -> tuple[np.ndarray | None, float]:
     t0 = time.perf_counter()
     try:
         if solver == "daqp":
-            x = _daqp(qp.problem)
+            x = _daqp(qp.problem, qp.stacked)
         else:
             problem = _sparse(qp.problem) if solver in _SPARSE_SOLVERS else qp.problem
             with warnings.catch_warnings():  # osqp's pending change of a default, not ours

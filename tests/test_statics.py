@@ -220,3 +220,22 @@ def test_direct_daqp_call_equals_qpsolvers(talos, torque_limits):
     pb = build_wrench_qp(talos, q1, stance_at(talos, q1, ["right_foot"])).problem
     assert not qpsolvers.solve_problem(pb, solver="daqp").found
     assert _daqp(pb) is None
+
+
+def test_kept_contact_blocks_follow_the_contacts(talos, double_support):
+    """The Eq. 3 rows kept per contact tuple are those of the contacts given: same contacts,
+    same arrays; other limits on the same limbs, other rows; [G; A] is stacked for DAQP."""
+    from dataclasses import replace
+
+    q, contacts = double_support
+    first = build_wrench_qp(talos, q, contacts)
+    again = build_wrench_qp(talos, q, list(contacts))
+    np.testing.assert_array_equal(again.problem.G, first.problem.G)
+    loose = TFMLimits(mu_xy=0.8, l_x=0.1)
+    other = [replace(c, limits=loose) for c in contacts]
+    qp = build_wrench_qp(talos, q, other)
+    want = _reference_build(talos, q, other, 1.0, True, None)
+    np.testing.assert_allclose(qp.problem.G, want[2], rtol=0, atol=1e-12)
+    assert not np.allclose(qp.problem.G, first.problem.G)
+    np.testing.assert_array_equal(qp.stacked, np.vstack((qp.problem.G, qp.problem.A)))
+    assert np.shares_memory(qp.stacked, qp.problem.G)
