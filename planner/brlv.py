@@ -97,10 +97,9 @@ class BRLV:
     @cached_property
     def max_abs(self) -> float:
         """``max |BRLV|`` over every joint torque and every contact force and moment [-]
-        (computed once: the arrays are read-only)."""
-        values = [np.abs(self.tau_all).max()] if self.tau_all.size else [0.0]
-        values += [max(np.abs(lb.f).max(), np.abs(lb.n).max()) for lb in self.limbs.values()]
-        return float(max(values))
+        (computed once: the arrays are read-only; 0 when there are none)."""
+        e = self.elements
+        return float(np.abs(e).max()) if e.size else 0.0
 
     @cached_property
     def elements(self) -> np.ndarray:

@@ -29,7 +29,6 @@ below ``1e-6 m g`` and inequality violation below ``1e-6`` (normalised units).
 
 from __future__ import annotations
 
-import ctypes
 import time
 import warnings
 from collections import OrderedDict
@@ -376,7 +375,7 @@ def _daqp(problem: qpsolvers.Problem, stacked: np.ndarray | None = None) -> np.n
         lower[:n_box] = problem.lb
     upper[n_box : n_box + n_ineq] = h
     upper[n_box + n_ineq :] = b
-    sense = np.zeros(len(upper), dtype=ctypes.c_int)
+    sense = np.zeros(len(upper), dtype=np.intc)  # C int, as ctypes.c_int
     sense[n_box + n_ineq :] = 5
     GA = np.vstack((G, A)) if stacked is None else stacked
     x, _, exitflag, _ = daqp.solve(problem.P, problem.q, GA, upper, lower, sense)
