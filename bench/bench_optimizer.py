@@ -1,7 +1,8 @@
 """Benchmark of the robot-state optimizer on the ladder balance (issue 2).
 
-Prints the median wall time of: one wrench QP per solver (3 and 4 contacts), one IK (cold and
-warm), one optimizer evaluation (IK + QP + CoM step), the whole balance optimisation; and the
+Prints the median wall time of: one wrench QP per solver (3 and 4 contacts) and the parts of
+the daqp one (build, solve with its residual checks, BRLV), one Eq. 6-7 CoM step, one IK (cold
+and warm), one optimizer evaluation (IK + QP + CoM step), the whole balance optimisation; and the
 ratio of the last to the paper's 2.7 s (14 iterations, EusLisp on a Core i7-3520M). Also the
 cost of one collision linearisation (pairs, GJK calls, constraint rows) inside the balance.
 The IK's linearisation cache is cleared before every timed call (a repeated identical call
@@ -19,11 +20,12 @@ import time
 
 import numpy as np
 
+from planner.brlv import compute_brlv
 from planner.cli import balance_problem
 from planner.contact import contact_from_candidate
 from planner.ik import clear_linearisation_caches, collision_checker, solve_ik
 from planner.optimizer import OptimizerConfig, com_step, optimize_robot_state
-from planner.statics import optimize_brlv
+from planner.statics import build_wrench_qp, optimize_brlv, solve_wrench_qp
 
 PAPER_BALANCE_S = 2.7
 
@@ -69,6 +71,24 @@ def linearisation_cost(robot, contacts, q0, c0, bodies) -> tuple[float, float, l
     return statistics.median(times["nearby"]), statistics.median(times["constraint_rows"]), gjk
 
 
+def wrench_qp_parts(robot, q, contacts, result) -> list[tuple[str, float, str]]:
+    """Median wall times [s] of the parts of one daqp wrench QP (the ladder's 3 contacts):
+    the build, the solve with its residual checks, the BRLV, and the Eq. 6-7 CoM step."""
+    qp = build_wrench_qp(robot, q, contacts)
+    x, *_ = solve_wrench_qp(qp, "daqp", robot)
+    F = x * qp.f_max
+    tau = qp.g_act - qp.JT_act @ F
+    parts = [
+        ("build (Jacobians, gravity, P, G, h)", lambda: build_wrench_qp(robot, q, contacts)),
+        ("solve + residual checks", lambda: solve_wrench_qp(qp, "daqp", robot)),
+        ("BRLV of the solution", lambda: compute_brlv(robot, tau, contacts, F.reshape(-1, 6))),
+    ]
+    rows = [(f"  3 contacts, daqp: {name}", median_time(fn, 500), "") for name, fn in parts]
+    t = median_time(lambda: com_step(robot, result.solution, result.state.com), 200)
+    rows.append(("Eq. 6-7 CoM step (com_step, 3 pseudo-inverses)", t, ""))
+    return rows
+
+
 def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--repeat", type=int, default=7, help="runs of the whole optimisation")
@@ -84,6 +104,7 @@ def main(argv=None) -> None:
             rows.append(
                 (f"wrench QP (build + solve + checks), {len(cs)} contacts, {solver}", t, "")
             )
+    rows += wrench_qp_parts(robot, q, contacts, result)
     cold = median_time(
         lambda: solve_ik(
             robot, contacts, c0, np.array(robot.q_reference), scene.bodies, max_iterations=300
