@@ -318,17 +318,16 @@ def _inequalities(
 
 def _box(k: int, torque_limits: bool, wrench_bounds: np.ndarray | None):
     """Box bounds ``(lb, ub)`` (6k,) [-] of the normalised wrenches, or ``(None, None)``."""
-    if wrench_bounds is None:  # the common case, same values as below
+    if wrench_bounds is None:  # the common case: the values of the general path below
         if not torque_limits:
             return None, None
         ub = np.ones(6 * k)
         return -ub, ub
     ub = np.full(6 * k, 1.0 if torque_limits else np.inf)
-    if wrench_bounds is not None:
-        u = np.clip(np.asarray(wrench_bounds, dtype=float).reshape(k), 0.0, 1.0)
-        if not torque_limits:
-            u = np.where(u < 1.0 - 1e-9, u, np.inf)
-        ub = np.minimum(ub, np.repeat(u, 6))
+    u = np.clip(np.asarray(wrench_bounds, dtype=float).reshape(k), 0.0, 1.0)
+    if not torque_limits:
+        u = np.where(u < 1.0 - 1e-9, u, np.inf)
+    ub = np.minimum(ub, np.repeat(u, 6))
     if not np.any(np.isfinite(ub)):
         return None, None
     ub = np.where(np.isfinite(ub), ub, 1e6)  # solvers want finite boxes
