@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import time
 import warnings
+from collections import OrderedDict
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -86,6 +87,8 @@ class WrenchQP:
         contacts: the contacts in variable order.
         torque_limits: whether Eq. 2 and the BRLV bound are in the problem.
         jacobians: contact Jacobians (LOCAL), shape (k, 6, nv).
+        stacked: ``[G; A]`` of ``problem`` as one array (``G`` and ``A`` are its views), for
+            the direct DAQP call; ``None`` if not built that way.
     """
 
     problem: qpsolvers.Problem
@@ -97,6 +100,7 @@ class WrenchQP:
     contacts: tuple[ContactState, ...]
     torque_limits: bool
     jacobians: np.ndarray
+    stacked: np.ndarray | None = None
 
 
 @dataclass(frozen=True)
@@ -182,13 +186,7 @@ def build_wrench_qp(
             below 1 are kept), e.g. to ramp a contact's load in or out during a motion.
     """
     q = robot.check_configuration(q)
-    if not contacts:
-        raise InvalidInput("contacts", contacts, "at least one contact is needed")
-    limbs = [c.limb for c in contacts]
-    if len(set(limbs)) != len(limbs):
-        raise InvalidInput("contacts", limbs, "each limb may have one contact only")
-    for c in contacts:
-        robot.limb(c.limb)  # raises LimbNotFound
+    _check_contacts(robot, contacts)
     model = robot.model
     data = data if data is not None else robot.data  # scratch, not thread-safe
     k = len(contacts)
@@ -200,54 +198,140 @@ def build_wrench_qp(
         if g.shape != (model.nv,) or not np.all(np.isfinite(g)):
             raise InvalidInput("generalized_force", g.shape, f"expected finite ({model.nv},)")
     JT = J.transpose(2, 0, 1).reshape(model.nv, 6 * k)  # (nv, 6k): column block i = J_i^T
-    f_max = np.concatenate([c.limits.f_max() for c in contacts])
+    blocks = _contact_blocks(contacts)
+    f_max = blocks.f_max
     D = JT * f_max  # maps x to J^T F
     A_base, g_base = JT[:6], g[:6]
     JT_act, g_act = JT[6:], g[6:]
     w = 1.0 / robot.tau_max
     Dt = D[6:] * w[:, None]  # normalised torque map: tau/tau_max = g_act*w - Dt x
-    P = 2.0 * (np.eye(6 * k) + torque_weight * Dt.T @ Dt)
-    qv = -2.0 * torque_weight * Dt.T @ (g_act * w)
-    # Eq. 3 in normalised variables: C (f_max x) <= d, scaled by the row norm
-    G_blocks, h_blocks = [], []
-    for i, c in enumerate(contacts):
-        C, d = c.limits.inequalities()
-        Ci = np.zeros((C.shape[0], 6 * k))
-        Ci[:, 6 * i : 6 * i + 6] = C * c.limits.f_max()
-        s = np.linalg.norm(Ci, axis=1)
-        G_blocks.append(Ci / s[:, None])
-        h_blocks.append(d / s)
-    ub = np.full(6 * k, np.inf)
-    if torque_limits:
-        # joints that no contact loads have constant torque; checked after the solve
-        loaded = np.any(np.abs(Dt) > 1e-12, axis=1)
-        G_blocks += [-Dt[loaded], Dt[loaded]]
-        h_blocks += [1.0 - (g_act * w)[loaded], 1.0 + (g_act * w)[loaded]]
-        ub[:] = 1.0
-    if wrench_bounds is not None:
-        u = np.clip(np.asarray(wrench_bounds, dtype=float).reshape(k), 0.0, 1.0)
-        if not torque_limits:
-            u = np.where(u < 1.0 - 1e-9, u, np.inf)
-        ub = np.minimum(ub, np.repeat(u, 6))
-    if np.any(np.isfinite(ub)):
-        ub = np.where(np.isfinite(ub), ub, 1e6)  # solvers want finite boxes
-        lb = -ub
-    else:
-        lb = ub = None
+    P, qv = _objective(Dt, g_act * w, torque_weight)
+    GA, h = _inequalities(blocks, Dt, g_act * w, torque_limits)
+    G, A = GA[: len(h)], GA[len(h) :]
     scale_eq = 1.0 / (robot.mass * GRAVITY)
-    problem = qpsolvers.Problem(
-        P=P,
-        q=qv,
-        G=np.vstack(G_blocks),
-        h=np.concatenate(h_blocks),
-        A=D[:6] * scale_eq,
-        b=g_base * scale_eq,
-        lb=lb,
-        ub=ub,
-    )
+    np.multiply(D[:6], scale_eq, out=A)  # Eq. 1 in units of m g
+    lb, ub = _box(k, torque_limits, wrench_bounds)
+    problem = qpsolvers.Problem(P=P, q=qv, G=G, h=h, A=A, b=g_base * scale_eq, lb=lb, ub=ub)
     return WrenchQP(
-        problem, f_max, g_base, A_base, g_act, JT_act, tuple(contacts), torque_limits, J
+        problem, f_max, g_base, A_base, g_act, JT_act, tuple(contacts), torque_limits, J, GA
     )
+
+
+@dataclass(frozen=True)
+class _ContactBlocks:
+    """What the wrench QP takes from its contacts alone, read-only: ``f_max`` (6k,) [N, N m],
+    Eq. 3 as ``G x <= h`` in the normalised wrenches (rows of
+    :attr:`TFMLimits.normalised_inequalities` on the diagonal), ``G`` (m, 6k), ``h`` (m,)."""
+
+    contacts: tuple[ContactState, ...]
+    f_max: np.ndarray
+    G: np.ndarray
+    h: np.ndarray
+
+
+_BLOCKS: OrderedDict = OrderedDict()
+
+
+def _contact_blocks(contacts: Sequence[ContactState]) -> _ContactBlocks:
+    """The :class:`_ContactBlocks` of ``contacts``, kept for the last few contact tuples.
+
+    Keyed by the contacts' identities (``ContactState`` and its limits are frozen, their
+    arrays read-only) and checked with ``is`` against the kept contacts, as
+    :func:`planner.ik.collision_checker` does: the optimizer solves ~34 QPs on one stance.
+    """
+    key = tuple(id(c) for c in contacts)
+    hit = _BLOCKS.get(key)
+    if hit is not None and all(a is b for a, b in zip(hit.contacts, contacts, strict=True)):
+        _BLOCKS.move_to_end(key)
+        return hit
+    rows = [c.limits.normalised_inequalities for c in contacts]
+    G = np.zeros((sum(len(d) for _, d in rows), 6 * len(contacts)))
+    start = 0
+    for i, (Cn, dn) in enumerate(rows):
+        G[start : start + len(dn), 6 * i : 6 * i + 6] = Cn
+        start += len(dn)
+    out = _ContactBlocks(
+        tuple(contacts),
+        np.concatenate([c.limits.f_max_readonly for c in contacts]),
+        G,
+        np.concatenate([dn for _, dn in rows]),
+    )
+    for arr in (out.f_max, out.G, out.h):
+        arr.setflags(write=False)
+    _BLOCKS[key] = out
+    while len(_BLOCKS) > 16:
+        _BLOCKS.popitem(last=False)
+    return out
+
+
+def _check_contacts(robot: Robot, contacts: Sequence[ContactState]) -> None:
+    """Raise ``InvalidInput`` (none, or a limb twice) or ``LimbNotFound``."""
+    if not contacts:
+        raise InvalidInput("contacts", contacts, "at least one contact is needed")
+    limbs = [c.limb for c in contacts]
+    if len(set(limbs)) != len(limbs):
+        raise InvalidInput("contacts", limbs, "each limb may have one contact only")
+    for c in contacts:
+        robot.limb(c.limb)  # raises LimbNotFound
+
+
+def _objective(Dt: np.ndarray, tau_g: np.ndarray, torque_weight: float):
+    """``P = 2 (I + w Dt^T Dt)`` (6k, 6k) and ``q = -2 w Dt^T tau_g`` (6k,) of the QP [-].
+
+    ``Dt`` (nu, 6k) maps the normalised wrenches to normalised torques, ``tau_g`` (nu,) is
+    the normalised gravity torque. The identity is added in place on the diagonal: the same
+    values as ``2.0 * (np.eye(n) + M)`` (adding 0.0 elsewhere is exact).
+    """
+    M = torque_weight * Dt.T @ Dt
+    n = M.shape[0]
+    M.flat[:: n + 1] += 1.0
+    M *= 2.0
+    return M, -2.0 * torque_weight * Dt.T @ tau_g
+
+
+def _inequalities(
+    blocks: _ContactBlocks, Dt: np.ndarray, tau_g: np.ndarray, torque_limits: bool
+) -> tuple[np.ndarray, np.ndarray]:
+    """``G x <= h`` [-]: Eq. 3 of every contact (``blocks``), then, with ``torque_limits``,
+    Eq. 2 as ``-Dt x <= 1 - tau_g`` and ``Dt x <= 1 + tau_g`` for the joints some contact
+    loads (the others have a constant torque, checked after the solve).
+
+    Returns:
+        ``GA`` (m + 6, 6k): ``G`` then 6 rows left for the caller's Eq. 1 matrix ``A``, so
+        that DAQP gets ``[G; A]`` without a copy; ``h`` (m,).
+    """
+    row = len(blocks.h)
+    loaded = np.abs(Dt).max(axis=1) > 1e-12 if torque_limits else np.zeros(0, bool)
+    n_tau = int(np.count_nonzero(loaded))
+    GA = np.empty((row + 2 * n_tau + 6, Dt.shape[1]))
+    h = np.empty(row + 2 * n_tau)
+    GA[:row] = blocks.G
+    h[:row] = blocks.h
+    if n_tau:
+        Dl, tl = Dt[loaded], tau_g[loaded]
+        np.negative(Dl, out=GA[row : row + n_tau])
+        GA[row + n_tau : row + 2 * n_tau] = Dl
+        np.subtract(1.0, tl, out=h[row : row + n_tau])
+        np.add(1.0, tl, out=h[row + n_tau :])
+    return GA, h
+
+
+def _box(k: int, torque_limits: bool, wrench_bounds: np.ndarray | None):
+    """Box bounds ``(lb, ub)`` (6k,) [-] of the normalised wrenches, or ``(None, None)``."""
+    if wrench_bounds is None:  # the common case: the values of the general path below
+        if not torque_limits:
+            return None, None
+        ub = np.ones(6 * k)
+        return -ub, ub
+    ub = np.full(6 * k, 1.0 if torque_limits else np.inf)
+    u = np.clip(np.asarray(wrench_bounds, dtype=float).reshape(k), 0.0, 1.0)
+    if not torque_limits:
+        u = np.where(u < 1.0 - 1e-9, u, np.inf)
+    ub = np.minimum(ub, np.repeat(u, 6))
+    if not np.any(np.isfinite(ub)):
+        return None, None
+    ub = np.where(np.isfinite(ub), ub, 1e6)  # solvers want finite boxes
+    return -ub, ub
 
 
 _SPARSE_SOLVERS = ("osqp", "scs", "clarabel", "piqp", "highs", "qpalm")
@@ -267,33 +351,66 @@ def _sparse(problem: qpsolvers.Problem) -> qpsolvers.Problem:
     )
 
 
+def _daqp(problem: qpsolvers.Problem, stacked: np.ndarray | None = None) -> np.ndarray | None:
+    """``qpsolvers.solve_problem(problem, "daqp")`` without its wrapper (~15 us a call).
+
+    The arrays qpsolvers would hand to ``daqp.solve``: rows ``[box; G; A]`` with upper bounds
+    ``[ub; h; b]``, lower bounds ``[lb; -1e30; -1e30]`` and sense 5 (equality) on the ``A``
+    rows, so the same ``x`` bit for bit (``tests/test_statics.py``). ``stacked``, if given,
+    is ``[G; A]`` as one array (:attr:`WrenchQP.stacked`).
+
+    Returns:
+        x (n,), or ``None`` when DAQP reports no solution.
+    """
+    import daqp  # present whenever qpsolvers lists "daqp"
+
+    G, h, A, b = problem.G, problem.h, problem.A, problem.b
+    n_box = 0 if problem.ub is None else len(problem.ub)
+    n_ineq = len(h)
+    upper = np.empty(n_box + n_ineq + len(b))
+    lower = np.full(len(upper), -1e30)
+    if n_box:
+        upper[:n_box] = problem.ub
+        lower[:n_box] = problem.lb
+    upper[n_box : n_box + n_ineq] = h
+    upper[n_box + n_ineq :] = b
+    sense = np.zeros(len(upper), dtype=np.intc)  # C int, as ctypes.c_int
+    sense[n_box + n_ineq :] = 5
+    GA = np.vstack((G, A)) if stacked is None else stacked
+    x, _, exitflag, _ = daqp.solve(problem.P, problem.q, GA, upper, lower, sense)
+    return x if exitflag > 0 else None
+
+
 def _solve(qp: WrenchQP, solver: str) -> tuple[np.ndarray | None, float]:
     opts = _SOLVER_OPTIONS.get(solver, {})
     t0 = time.perf_counter()
     try:
-        problem = _sparse(qp.problem) if solver in _SPARSE_SOLVERS else qp.problem
-        with warnings.catch_warnings():  # osqp's pending change of a default, not ours
-            warnings.simplefilter("ignore", PendingDeprecationWarning)
-            sol = qpsolvers.solve_problem(problem, solver=solver, **opts)
-        x = sol.x if sol.found else None
+        if solver == "daqp":
+            x = _daqp(qp.problem, qp.stacked)
+        else:
+            problem = _sparse(qp.problem) if solver in _SPARSE_SOLVERS else qp.problem
+            with warnings.catch_warnings():  # osqp's pending change of a default, not ours
+                warnings.simplefilter("ignore", PendingDeprecationWarning)
+                sol = qpsolvers.solve_problem(problem, solver=solver, **opts)
+            x = sol.x if sol.found else None
     except Exception:  # a backend error is a failed solve; the caller decides what it means
         x = None
     return x, time.perf_counter() - t0
 
 
 def _violation(problem: qpsolvers.Problem, x: np.ndarray) -> float:
-    v = float(np.max(problem.G @ x - problem.h))
+    v = float((problem.G @ x - problem.h).max())
     if problem.lb is not None:
-        v = max(v, float(np.max(problem.lb - x)), float(np.max(x - problem.ub)))
+        v = max(v, float((problem.lb - x).max()), float((x - problem.ub).max()))
     return v
 
 
 def _check(qp: WrenchQP, x: np.ndarray | None, robot: Robot) -> tuple[bool, float, float]:
     """Independent residual checks of a candidate solution: (ok, eq residual [N], violation)."""
-    if x is None or not np.all(np.isfinite(x)):
+    if x is None or not np.isfinite(x).all():
         return False, np.inf, np.inf
     F = x * qp.f_max
-    eq = float(np.max(np.abs(qp.A_base @ F - qp.g_base)))
+    eq = float(np.abs(qp.A_base @ F - qp.g_base).max())
     viol = _violation(qp.problem, x)
     ok = eq <= EQ_TOL * robot.mass * GRAVITY and viol <= INEQ_TOL
     return ok, eq, viol
