@@ -580,13 +580,15 @@ class _Sequencer:
     @functools.cached_property
     def occluded(self) -> frozenset[str]:
         """Names of the candidates whose approach along the normal is blocked: a point at
-        1/4 .. 4/4 of ``approach_clearance`` out of the contact point lies inside a body."""
+        1/4 .. 4/4 of ``approach_clearance`` out of the limb's target (the candidate's
+        ``limb_position`` if it has one, e.g. a sole centre set back from a rock's edge)
+        lies inside a body."""
         a = self.cfg.approach_clearance
         cands = self.scene.candidates
         if a <= 0 or not cands:
             return frozenset()
         t = a * np.arange(1, 5) / 4
-        pos = np.array([c.position for c in cands])
+        pos = np.array([getattr(c, "limb_position", c.position) for c in cands])
         nrm = np.array([c.normal for c in cands])
         pts = (pos[:, None, :] + t[None, :, None] * nrm[:, None, :]).reshape(-1, 3)
         inside = np.zeros(len(pts), bool)
