@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Sequence
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -480,6 +481,66 @@ def vertical_ladder(
 _FACE_LABELS = ("+x", "-x", "+y", "-y", "+z", "-z")
 
 
+def _top_normal(rotation: np.ndarray) -> np.ndarray:
+    """Outward normal (world) of the most upward-facing face of a cube with ``rotation``."""
+    j = int(np.argmax(np.abs(rotation[2])))
+    return np.sign(rotation[2, j]) * rotation[:, j]
+
+
+def _rock_foothold(
+    centre: np.ndarray,
+    rotation: np.ndarray,
+    face_axes: np.ndarray,
+    half: float,
+    wall_x: float,
+    foot: tuple[float, float, float, float],
+    clearance: float,
+    max_half: float,
+) -> tuple[np.ndarray, float, float] | None:
+    """Where a foot stands on a rock face: sole centre set back from the wall, supported area.
+
+    The sole centre is moved from the face centre, in the face plane and away from the wall
+    (world -x projected on the face), just enough for the foot's box (``foot``: toe length
+    ahead of the sole centre, heel length behind it, half width, height [m], in the contact
+    frame ``rotation``) to stay ``clearance`` [m] in front of the wall plane ``x = wall_x``;
+    on a tilted face the foot tilts with it, so every corner of the box counts. The CoP region
+    (Eq. 3) is the paper's ``max_half`` square clipped to what the sole and the face share:
+    the largest rectangle with half sizes ``min(l, max_half, sole half length)`` x
+    ``min(l, max_half, half width)`` around the sole centre that lies on the face.
+
+    Args:
+        centre: face centre [m], world, shape (3,).
+        rotation: contact frame in the world (z the face normal, x the foot's forward
+            direction), shape (3, 3).
+        face_axes: the face's two in-plane cube axes, world, shape (2, 3).
+        half: half edge of the (square) face [m].
+
+    Returns:
+        ``(offset, l_x, l_y)``: the sole centre's offset from ``centre`` along contact x, y
+        [m], shape (2,), and the CoP half sizes [m]; ``None`` when no such rectangle exists.
+    """
+    toe, heel, half_w, height = foot
+    n = rotation[:, 2]
+    away = -_EX + n[0] * n  # world -x projected on the face
+    if np.linalg.norm(away) < 1e-6:
+        return None  # the face looks straight at (or away from) the wall
+    away /= np.linalg.norm(away)
+    box = np.array(
+        [[x, y, z] for x in (toe, -heel) for y in (-half_w, half_w) for z in (0, height)]
+    )
+    front = centre[0] + float(np.max(box @ rotation[0]))  # foremost x with the sole centred
+    shift = max(0.0, (front - (wall_x - clearance)) / -away[0])
+    offset = shift * (rotation[:, :2].T @ away)  # in contact x, y
+    lx_max, ly_max = min(toe, heel, max_half), min(half_w, max_half)
+    for l_try in np.linspace(max_half, 0.0, 41)[:-1]:
+        lx, ly = min(l_try, lx_max), min(l_try, ly_max)
+        pts = np.array([offset + (a * lx, b * ly) for a in (-1, 1) for b in (-1, 1)])
+        local = pts @ rotation[:, :2].T @ face_axes.T  # corners in the face axes
+        if np.all(np.abs(local) <= half + 1e-12):
+            return offset, lx, ly
+    return None
+
+
 def rock_wall(
     seed: int | None = 0,
     n_rocks: int = 150,
@@ -498,6 +559,17 @@ def rock_wall(
     goal_height: float = 1.5,
     mu: float = 1.0,
     contact_half_size: float = 0.10,
+    foot_box: tuple[float, float, float, float] = (0.11, 0.12, 0.07, 0.16),
+    toe_clearance: float = 0.02,
+    min_foot_support: float = 0.03,
+    footholds: int = 12,
+    foothold_size: tuple[float, float] = (0.18, 0.20),
+    foothold_band: tuple[float, float, float] = (0.9, 0.2, 1.9),
+    foothold_inner: float = 0.05,
+    foothold_tilt_deg: float = 10.0,
+    foothold_protrusion: tuple[float, float] = (0.92, 0.97),
+    foothold_redraws: int = 20,
+    foothold_space: tuple[float, float, float] = (0.3, 0.1, 0.45),
 ) -> Scene:
     """The paper's random rock wall (Fig. 10): 150 cubes of 0.10-0.20 m on a 1.5 x 3.0 m wall.
 
@@ -516,6 +588,28 @@ def rock_wall(
     inside, another body (buried in the wall, the floor or another rock).
     TFM (paper Fig. 10): mu_xy = mu_z = 1.0, l_x = l_y = 0.10, F0 = 0; planner alpha 1.5,
     beta 10.0, gamma 1.0, tau_max 0.7 x. Goal: CoM rise of 1.5 m.
+
+    Footholds: a foot points at the wall (contact x), so on most faces, 1-8 cm deep, a sole
+    centred on the face would put the toes in the wall. The foot candidate's ``limb_offset``
+    sets the sole centre back along -x until the foot's box (``foot_box``: toe length ahead of
+    the sole centre, heel length behind it, half width, height [m]; Talos' sole link hull
+    is 0.105 / 0.116 / 0.067 / 0.16) clears the wall by ``toe_clearance`` [m], and its CoP
+    region is the paper's 0.10 m square clipped to the part of the face under the sole
+    (:func:`_rock_foothold`): a foot on the outer edge of a rock, toes free, is supported by
+    that edge only. Faces where that support is narrower than ``min_foot_support`` [m]
+    (half size) or where the sole centre lies inside another body get no foot candidate.
+
+    Uniform 10-20 cm cubes leave almost no such footholds (0-1 per wall below 2 m: their
+    top faces are 1-8 cm deep and mostly covered by the rocks above), so the first
+    ``footholds`` of the ``n_rocks`` cubes are a route setter's footholds: edge
+    ``U(foothold_size)``, ``U(foothold_protrusion)`` of it out of the wall, tilted at most
+    ``foothold_tilt_deg`` about y and x (top face level or sloping away from the wall),
+    alternately right and left of the centre line (``foothold_inner`` to
+    ``foothold_band[0] / 2`` [m] from it), their top faces at stratified heights, one per
+    ``1 / footholds`` of ``foothold_band[1:]`` [m]. The other rocks (and a foothold landing
+    on another) are redrawn, up to ``foothold_redraws`` times, while their bounding box
+    reaches into the space a foot needs above a foothold (``foothold_space``: depth from
+    the wall, half width, height above its top [m]; from 5 cm below the top). Seeded.
     """
     if seed is None:
         seed = int(np.random.SeedSequence().entropy % (2**63))
@@ -538,6 +632,22 @@ def rock_wall(
     ang_y = np.radians(rng.uniform(*rot_y_range_deg, n_rocks))
     ang_x = np.radians(rng.uniform(*rot_x_range_deg, n_rocks))
     protrusion = rng.uniform(*protrusion_range, n_rocks)
+    # the first `footholds` rocks: large, nearly level, well out of the wall, alternately on
+    # the right and left, at stratified heights (a route setter's footholds)
+    k = min(int(footholds), n_rocks)
+    f_lo, f_hi = (float(v) for v in foothold_size)
+    band_w, band_bottom, band_top = (float(v) for v in foothold_band)
+    sizes[:k] = rng.uniform(f_lo, f_hi, k)
+    side = np.where(np.arange(k) % 2 == 0, -1.0, 1.0)  # right, left, right, ...
+    u_side = rng.uniform(0.0, 1.0, k)
+    # top-face heights stratified over the band: one foothold per k-th of it
+    tops = band_bottom + (np.arange(k) + rng.uniform(0.0, 1.0, k)) * (band_top - band_bottom) / k
+    ang_y[:k] = np.radians(90.0 + rng.uniform(-foothold_tilt_deg, foothold_tilt_deg, k))
+    ang_x[:k] = np.radians(rng.uniform(-foothold_tilt_deg, foothold_tilt_deg, k))
+    protrusion[:k] = rng.uniform(*foothold_protrusion, k)
+
+    def foothold_y(i: int, u: float) -> float:
+        return float(side[i] * (foothold_inner + u * (band_w / 2 - foothold_inner)))
 
     b = _Builder()
     rock_feet = TFMLimits(
@@ -546,6 +656,7 @@ def rock_wall(
     rock_hands = TFMLimits(
         mu_xy=mu, mu_z=mu, l_x=contact_half_size, l_y=contact_half_size, f_cst=F_CST_HAND
     )
+    hands, feet = ("right_hand", "left_hand"), ("right_foot", "left_foot")
     _floor(b, (0.0,), foot_limits())
     b.body(
         Box(
@@ -555,13 +666,35 @@ def rock_wall(
         )
     )
     first_rock = len(b.bodies)
+    keep_out = []  # (lower, upper) corners of the space a foot needs above each foothold
     for i in range(n_rocks):
         s = sizes[i]
         R = rotation_about("x", ang_x[i]) @ rotation_about("y", ang_y[i])
+        if i < k and _top_normal(R)[0] > 0:  # a foothold's top tilts away from the wall
+            R = rotation_about("x", ang_x[i]) @ rotation_about("y", np.pi - ang_y[i])
         half_x = s / 2 * np.abs(R[0]).sum()  # half extent of the cube along world x
         x = wall_distance - protrusion[i] * 2 * half_x + half_x
-        y = -width / 2 + s / 2 + u_y[i] * (width - s)
-        z = min_rock_height + s / 2 + u_z[i] * (height - min_rock_height - s)
+        half_z = s / 2 * np.abs(R[2]).sum()  # half extent along world z
+        for _ in range(foothold_redraws):
+            if i < k:
+                y, z = foothold_y(i, u_side[i]), tops[i] - half_z
+            else:
+                y = -width / 2 + s / 2 + u_y[i] * (width - s)
+                z = min_rock_height + s / 2 + u_z[i] * (height - min_rock_height - s)
+            r = s / 2 * np.abs(R).sum(axis=1)  # half extents along world x, y, z
+            p = np.array([x, y, z])
+            if not any(np.all((p > lo - r) & (p < hi + r)) for lo, hi in keep_out):
+                break
+            if i < k:  # a foothold on a foothold: another y on its side, same height
+                u_side[i] = rng.uniform(0.0, 1.0)
+            else:  # a rock on a foothold: another place
+                u_y[i], u_z[i] = rng.uniform(0.0, 1.0, 2)
+        if i < k:
+            top = z + half_z
+            lo = np.array([wall_distance - foothold_space[0], y - foothold_space[1], top - 0.05])
+            keep_out.append(
+                (lo, np.array([wall_distance, y + foothold_space[1], top + foothold_space[2]]))
+            )
         b.body(Box(size=(s, s, s), position=(x, y, z), rotation=R, name=f"rock{i}"))
 
     # faces: centre, normal, label per rock
@@ -583,12 +716,24 @@ def rock_wall(
             n = normals[f]
             hint = _EX if abs(n[0]) < 0.7 else _EZ
             R = contact_rotation(n, hint)
-            label = _FACE_LABELS[f]
-            for kind, limbs, lim in (
-                ("hand", ("right_hand", "left_hand"), rock_hands),
-                ("foot", ("right_foot", "left_foot"), rock_feet),
+            name = f"rock{i}/{_FACE_LABELS[f]}"
+            b.add(f"{name}/hand", "rock", hands, centres[f], R, (h, h), rock_hands, bi)
+            axes = np.delete(cube.rotation.T, f // 2, axis=0)  # the face's in-plane cube axes
+            hold = _rock_foothold(
+                centres[f], R, axes, h, wall_distance, foot_box, toe_clearance, contact_half_size
+            )
+            if hold is None or min(hold[1:]) < min_foot_support:
+                continue
+            off, lx, ly = hold
+            sole = centres[f] + R[:, :2] @ off
+            if any(
+                other.signed_distance(sole)[0][0] < min_clearance
+                for j, other in enumerate(b.bodies)
+                if j != bi
             ):
-                b.add(f"rock{i}/{label}/{kind}", "rock", limbs, centres[f], R, (h, h), lim, bi)
+                continue
+            lim = replace(rock_feet, l_x=lx, l_y=ly)
+            b.add(f"{name}/foot", "rock", feet, centres[f], R, (h, h), lim, bi, "", off)
     goal = {"height": float(goal_height)}
     return b.build(
         "rock_wall", {"start": dict(_START)}, _EZ, goal, params, PLANNER_ROCK_WALL, seed=seed

@@ -304,7 +304,8 @@ def _rocks(scene: Scene) -> list[Box]:
 
 
 def test_rock_wall_defaults_follow_the_paper():
-    """150 cubes of 0.10-0.20 m over a 1.5 x 3.0 m wall; mu = 1, l = 0.10, F0 = 0; goal 1.5 m."""
+    """150 cubes of 0.10-0.20 m over a 1.5 x 3.0 m wall; mu = 1, l = 0.10, F0 = 0; goal 1.5 m
+    (a foot's CoP region is that square clipped to the part of the face under the sole)."""
     scene = make_scene("rock_wall")
     rocks = _rocks(scene)
     assert len(rocks) == 150 and scene.seed == 0
@@ -317,7 +318,11 @@ def test_rock_wall_defaults_follow_the_paper():
     assert len(rock_cands) > 150
     for c in rock_cands:
         lim = c.limits
-        assert (lim.mu_xy, lim.mu_z, lim.l_x, lim.l_y) == (1.0, 1.0, 0.1, 0.1)
+        assert (lim.mu_xy, lim.mu_z) == (1.0, 1.0)
+        if c.limb_kind == "hand":
+            assert (lim.l_x, lim.l_y) == (0.1, 0.1)
+        else:
+            assert 0.03 <= lim.l_x <= 0.1 and 0.03 <= lim.l_y <= 0.1
         assert not np.any(lim.f0)
     assert dict(scene.planner) == {"alpha": 1.5, "beta": 10.0, "gamma": 1.0, "torque_scale": 0.7}
     assert scene.goal["height"] == 1.5
@@ -333,13 +338,18 @@ def test_rock_wall_is_seeded():
 
 
 def test_rock_wall_count_and_size_parameters_are_respected():
-    """``n_rocks`` cubes with edges within ``size_range``, all partly embedded in the wall."""
-    scene = make_scene("rock_wall", seed=3, n_rocks=40, size_range=(0.12, 0.14))
+    """``n_rocks`` cubes, the first ``footholds`` with edges within ``foothold_size``, the
+    others within ``size_range``, all partly embedded in the wall."""
+    scene = make_scene(
+        "rock_wall", seed=3, n_rocks=40, size_range=(0.12, 0.14), footholds=6,
+        foothold_size=(0.17, 0.18),
+    )  # fmt: skip
     rocks = _rocks(scene)
     assert len(rocks) == 40
     wall = next(b for b in scene.bodies if b.name == "wall")
-    for r in rocks:
-        assert 0.12 <= r.size[0] <= 0.14
+    for i, r in enumerate(rocks):
+        lo, hi = (0.17, 0.18) if i < 6 else (0.12, 0.14)
+        assert lo <= r.size[0] <= hi
         corners = (
             r.position
             + (np.array(np.meshgrid(*[[-1, 1]] * 3)).reshape(3, -1).T * r.size / 2) @ r.rotation.T
@@ -358,9 +368,58 @@ def test_rock_faces_are_exposed():
     for i, body in enumerate(scene.bodies):
         d, _ = body.signed_distance(points)
         assert np.all(d[own != i] > 0), body.name
-    names = {c.name.rsplit("/", 1)[0] for c in scene.candidates if c.kind == "rock"}
-    for face in names:  # hands and feet both get each face
-        assert {f"{face}/hand", f"{face}/foot"} <= {c.name for c in scene.candidates}
+    names = {c.name for c in scene.candidates}
+    faces = {n.rsplit("/", 1)[0] for n in names if n.startswith("rock")}
+    for face in faces:  # hands get every face, feet a subset
+        assert f"{face}/hand" in names
+
+
+def _foot_box_corners(c, foot_box=(0.11, 0.12, 0.07, 0.16)) -> np.ndarray:
+    toe, heel, half_w, h = foot_box
+    box = np.array([[x, y, z] for x in (toe, -heel) for y in (-half_w, half_w) for z in (0, h)])
+    return c.limb_position + box @ c.rotation.T
+
+
+@pytest.mark.parametrize("seed", [0, 5])
+def test_rock_footholds_keep_the_toes_off_the_wall_and_the_sole_on_the_rock(seed):
+    """Every rock foot candidate: the foot's box (Talos' sole hull, rounded up) is >= 2 cm in
+    front of the wall, its CoP rectangle lies on the rock face, and the sole centre is outside
+    every other body; a limb offset sets the sole back from the face centre, never forward."""
+    scene = make_scene("rock_wall", seed=seed)
+    wall = next(b for b in scene.bodies if b.name == "wall")
+    wall_x = wall.position[0] - wall.size[0] / 2
+    feet = [c for c in scene.candidates if c.kind == "rock" and c.limb_kind == "foot"]
+    assert feet
+    for c in feet:
+        assert np.max(_foot_box_corners(c)[:, 0]) <= wall_x - 0.02 + 1e-9, c.name
+        assert c.limb_position[0] <= c.position[0] + 1e-12, c.name  # set back, not forward
+        lx, ly = c.limits.l_x, c.limits.l_y
+        cop = np.array([[a * lx, b * ly] for a in (-1, 1) for b in (-1, 1)])
+        corners = c.limb_position + cop @ c.rotation[:, :2].T
+        d, _ = scene.bodies[c.body].signed_distance(corners)
+        assert np.all(np.abs(d) < 1e-9), c.name  # on the face's plane, inside the face
+        for i, body in enumerate(scene.bodies):
+            if i != c.body:
+                assert body.signed_distance(c.limb_position)[0][0] > 0, (c.name, body.name)
+
+
+def test_rock_walls_have_footholds_up_the_climb():
+    """Seeds 0-9: on each wall, >= 8 foot candidates within 45 deg of level and approachable
+    (10 cm above the sole free), on both sides, at least one within a standing knee's height
+    (0.40 m) and one above 1.5 m."""
+    for seed in range(10):
+        scene = make_scene("rock_wall", seed=seed)
+        holds = []
+        for c in scene.candidates:
+            if c.kind != "rock" or c.limb_kind != "foot" or c.normal[2] < math.cos(math.pi / 4):
+                continue
+            up = c.limb_position + np.outer([0.025, 0.05, 0.075, 0.1], c.normal)
+            if all(np.all(b.signed_distance(up)[0] >= 0) for b in scene.bodies):
+                holds.append(c.limb_position)
+        holds = np.array(holds)
+        assert len(holds) >= 8, seed
+        assert np.any(holds[:, 1] > 0) and np.any(holds[:, 1] < 0), seed
+        assert holds[:, 2].min() <= 0.40 and holds[:, 2].max() >= 1.5, seed
 
 
 # -- car entry ---------------------------------------------------------------------------------
