@@ -254,3 +254,27 @@ def test_vertical_ladder_feet_step_onto_rungs_with_the_ball_of_the_foot(vladder_
         assert chk.ok() and s.feasible, (s, chk)
         ignore = _touched_bodies(checker, s.contacts, 0.01)
         assert checker.min_clearance(s.q, ignore).value >= -1.5e-3, s
+
+
+def _column_blocked(scene, point, normal, clearance=0.1) -> bool:
+    pts = point + np.outer(clearance * np.arange(1, 5) / 4, normal)
+    return any(np.any(b.signed_distance(pts)[0] < 0) for b in scene.bodies)
+
+
+def test_rock_footholds_are_offered_by_the_column_above_the_sole():
+    """The blocked-approach filter looks above the sole centre (the candidate's limb offset on
+    the rock wall sets it back from the face centre): a foot candidate is offered iff the
+    10 cm above its sole centre are free, on a wall where that differs from the face centre."""
+    from planner.sequencer import PlannerSession
+
+    scene = make_scene("rock_wall", seed=0)
+    session = PlannerSession(scene, load_robot("talos", 0.7))
+    offered = {c.name for c in session.candidates_for("left_foot")}
+    differ = 0
+    for c in scene.candidates_for("left_foot"):
+        if c.kind != "rock":
+            continue
+        at_sole = _column_blocked(scene, c.limb_position, c.normal)
+        differ += at_sole != _column_blocked(scene, c.position, c.normal)
+        assert (c.name in offered) == (not at_sole), c.name
+    assert differ > 0
