@@ -214,7 +214,8 @@ def step_ladder(
     ``foot_setback`` behind the front edge at y = +-foot_y, z up, x forward; at 70 deg the next
     tread's front edge is only 7.3 cm further forward and 20 cm up, so the shin clears it only
     with the ball of the foot on the tread and the heel overhanging, as people climb such
-    ladders: the default 3.5 cm puts the 10 cm CoP range of l_x = 5 cm almost wholly on it),
+    ladders; their CoP range along x, l_x, is clipped to the foothold's distance to the tread's
+    edges, 3.5 cm by default, so every CoP the planner picks lies on the tread),
     ``step<i>/<side>_hand`` (hands on the tread top ``hand_setback`` behind the front edge),
     ``rail_<side>/<k>`` (grasps every ``rail_spacing`` of height from ``rail_min_height``,
     contact z perpendicular to the rail toward the robot). Hands use only their own side.
@@ -255,6 +256,13 @@ def step_ladder(
     b = _Builder()
     feet = foot_limits(mu, mu_z, contact_half_size)
     hands = hand_limits(mu, mu_z, contact_half_size)
+    # a tread foothold's CoP range stays on the tread: l_x (along x, the tread's depth) at
+    # most the foothold's distance to either tread edge (measured: with l_x = 5 cm and the
+    # foothold 3.5 cm behind the front edge, the planner put CoPs 1.5 cm off the tread and
+    # PyBullet's robot fell holding six such key poses still)
+    tread_feet = replace(
+        feet, l_x=min(contact_half_size, foot_setback, tread_depth - foot_setback)
+    )
     _floor(b, (0.0,), feet)
 
     z = 0.0
@@ -277,7 +285,7 @@ def step_ladder(
                 (x0 + foot_setback, sgn * foot_y, z),
                 np.eye(3),
                 half,
-                feet,
+                tread_feet,
                 t,
             )
         for side, sgn in _SIDES:

@@ -38,6 +38,14 @@ limits:
     bilateral: false
     f0: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     f_cst: [0.0, 0.0, 500.0, 0.0, 0.0, 0.0]
+  foot_1:
+    mu_xy: 0.3
+    mu_z: 0.1
+    l_x: 0.035
+    l_y: 0.05
+    bilateral: false
+    f0: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    f_cst: [0.0, 0.0, 500.0, 0.0, 0.0, 0.0]
   hand:
     mu_xy: 0.3
     mu_z: 0.1
@@ -156,7 +164,7 @@ candidates:
   - [0.0, 1.0, 0.0]
   - [0.0, 0.0, 1.0]
   half_extents: [0.035, 0.1]
-  limits: foot
+  limits: foot_1
   body: 1
 - name: step1/right
   kind: step
@@ -168,7 +176,7 @@ candidates:
   - [0.0, 1.0, 0.0]
   - [0.0, 0.0, 1.0]
   half_extents: [0.035, 0.1]
-  limits: foot
+  limits: foot_1
   body: 1
 - name: step1/left_hand
   kind: step
@@ -204,7 +212,7 @@ candidates:
   - [0.0, 1.0, 0.0]
   - [0.0, 0.0, 1.0]
   half_extents: [0.035, 0.1]
-  limits: foot
+  limits: foot_1
   body: 2
 - name: step2/right
   kind: step
@@ -216,7 +224,7 @@ candidates:
   - [0.0, 1.0, 0.0]
   - [0.0, 0.0, 1.0]
   half_extents: [0.035, 0.1]
-  limits: foot
+  limits: foot_1
   body: 2
 - name: step2/left_hand
   kind: step
@@ -252,7 +260,7 @@ candidates:
   - [0.0, 1.0, 0.0]
   - [0.0, 0.0, 1.0]
   half_extents: [0.035, 0.1]
-  limits: foot
+  limits: foot_1
   body: 3
 - name: step3/right
   kind: step
@@ -264,7 +272,7 @@ candidates:
   - [0.0, 1.0, 0.0]
   - [0.0, 0.0, 1.0]
   half_extents: [0.035, 0.1]
-  limits: foot
+  limits: foot_1
   body: 3
 - name: step3/left_hand
   kind: step
@@ -300,7 +308,7 @@ candidates:
   - [0.0, 1.0, 0.0]
   - [0.0, 0.0, 1.0]
   half_extents: [0.035, 0.1]
-  limits: foot
+  limits: foot_1
   body: 4
 - name: step4/right
   kind: step
@@ -312,7 +320,7 @@ candidates:
   - [0.0, 1.0, 0.0]
   - [0.0, 0.0, 1.0]
   half_extents: [0.035, 0.1]
-  limits: foot
+  limits: foot_1
   body: 4
 - name: step4/left_hand
   kind: step
@@ -348,7 +356,7 @@ candidates:
   - [0.0, 1.0, 0.0]
   - [0.0, 0.0, 1.0]
   half_extents: [0.035, 0.1]
-  limits: foot
+  limits: foot_1
   body: 5
 - name: step5/right
   kind: step
@@ -360,7 +368,7 @@ candidates:
   - [0.0, 1.0, 0.0]
   - [0.0, 0.0, 1.0]
   half_extents: [0.035, 0.1]
-  limits: foot
+  limits: foot_1
   body: 5
 - name: step5/left_hand
   kind: step
@@ -396,7 +404,7 @@ candidates:
   - [0.0, 1.0, 0.0]
   - [0.0, 0.0, 1.0]
   half_extents: [0.035, 0.1]
-  limits: foot
+  limits: foot_1
   body: 6
 - name: step6/right
   kind: step
@@ -408,7 +416,7 @@ candidates:
   - [0.0, 1.0, 0.0]
   - [0.0, 0.0, 1.0]
   half_extents: [0.035, 0.1]
-  limits: foot
+  limits: foot_1
   body: 6
 - name: step6/left_hand
   kind: step

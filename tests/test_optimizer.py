@@ -127,14 +127,15 @@ def test_free_limb_is_held_where_it_was(balance):
 
 
 def test_balance_table_is_unchanged(balance):
-    """The ladder balance's table (README, issue 2): 15 iterations, 33 evaluations, iteration
-    0 infeasible, feasible from iteration 1, max|BRLV| 1.000, BRLV norm 2.535 (the speed-ups
-    of the IK, collision and wrench QP must not change it)."""
+    """The ladder balance's table (README, issue 2): 18 iterations, 52 evaluations, iteration
+    0 infeasible, feasible from iteration 2, max|BRLV| 1.000, BRLV norm 2.560 (the speed-ups
+    of the IK, collision and wrench QP must not change it; the numbers changed last when the
+    tread footholds' CoP range was clipped to the tread, l_x 5 -> 3.5 cm)."""
     *_, result = balance
-    assert (result.iterations, result.evaluations) == (15, 33)
-    assert not result.history[0].feasible and result.first_feasible_iteration == 1
+    assert (result.iterations, result.evaluations) == (18, 52)
+    assert not result.history[0].feasible and result.first_feasible_iteration == 2
     assert round(result.state.brlv_max, 3) == 1.0
-    assert round(result.state.brlv.norm, 3) == 2.535
+    assert round(result.state.brlv.norm, 3) == 2.560
 
 
 def test_cached_brlv_values_equal_the_plain_formulas(balance):

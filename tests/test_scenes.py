@@ -230,14 +230,34 @@ def test_step_ladder_balance_stance(ladder):
 
 
 def test_step_ladder_hands_use_paper_limits(ladder):
-    """Step ladder TFM (Fig. 3): mu 0.3, mu_z 0.1, l 0.05; hands F0 (50 50 50 10 10 10)."""
+    """Step ladder TFM (Fig. 3): mu 0.3, mu_z 0.1, l 0.05 (tread footholds: l_x clipped to the
+    tread, see below); hands F0 (50 50 50 10 10 10)."""
     for c in ladder.candidates:
         lim = c.limits
-        assert (lim.mu_xy, lim.mu_z, lim.l_x, lim.l_y) == (0.3, 0.1, 0.05, 0.05)
+        l_x = 0.035 if c.kind == "step" and c.limb_kind == "foot" else 0.05
+        assert (lim.mu_xy, lim.mu_z, lim.l_x, lim.l_y) == (0.3, 0.1, l_x, 0.05)
         f0 = [50, 50, 50, 10, 10, 10] if c.limb_kind == "hand" else [0] * 6
         np.testing.assert_array_equal(lim.f0, f0)
     assert dict(ladder.planner) == {"alpha": 1.4, "beta": 1.0, "gamma": 1.0, "torque_scale": 0.4}
     assert dict(ladder.goal) == {"height": pytest.approx(0.4)}
+
+
+def test_step_ladder_foot_cop_range_lies_on_the_tread(ladder):
+    """Every CoP a tread foothold allows (contact x within +-l_x, y within +-l_y of the
+    foothold) lies on the tread's top face: with l_x = 5 cm the planner put CoPs 1.5 cm off
+    the tread and PyBullet's Talos fell holding such poses."""
+    feet = [c for c in ladder.candidates if c.kind == "step" and c.limb_kind == "foot"]
+    assert len(feet) == 2 * sum(1 for b in ladder.bodies if b.name.startswith("step"))
+    for c in feet:
+        tread = next(b for b in ladder.bodies if b.name == c.name.split("/")[0])
+        lo = tread.position - np.asarray(tread.size) / 2
+        hi = tread.position + np.asarray(tread.size) / 2
+        R = np.asarray(c.rotation)
+        for sx in (-1, 1):
+            for sy in (-1, 1):
+                p = c.position + R @ [sx * c.limits.l_x, sy * c.limits.l_y, 0.0]
+                assert np.all(p[:2] >= lo[:2] - 1e-9) and np.all(p[:2] <= hi[:2] + 1e-9), c.name
+                assert p[2] == pytest.approx(hi[2])
 
 
 # -- vertical ladder ---------------------------------------------------------------------------
