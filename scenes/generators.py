@@ -260,9 +260,7 @@ def step_ladder(
     # most the foothold's distance to either tread edge (measured: with l_x = 5 cm and the
     # foothold 3.5 cm behind the front edge, the planner put CoPs 1.5 cm off the tread and
     # PyBullet's robot fell holding six such key poses still)
-    tread_feet = replace(
-        feet, l_x=min(contact_half_size, foot_setback, tread_depth - foot_setback)
-    )
+    tread_feet = replace(feet, l_x=min(contact_half_size, foot_setback, tread_depth - foot_setback))
     _floor(b, (0.0,), feet)
 
     z = 0.0
