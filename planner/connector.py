@@ -730,7 +730,9 @@ class Trajectory:
         ddq: accelerations, shape (N, nv), same coordinates [m/s^2, rad/s^2].
         tau: actuated joint torques [N m], shape (N, nu) (``nan`` where no wrenches exist).
         wrenches: contact wrenches [N, N m], shape (N, k, 6), contact frames.
-        brlv_max: ``max |BRLV|`` per sample [-], shape (N,).
+        brlv_max: ``max |BRLV|`` per sample [-], shape (N,), normalised by ``tau_max`` where
+            a distribution within it exists, else by the instantaneous ``tau_max / 0.7``
+            (:func:`_motion_wrenches`).
         wrench_feasible: per sample, the full QP (torque and BRLV limits) was solvable.
         contact_feasible: per sample, wrenches within the contact limits exist at all.
         contacts: the contacts held during the motion (wrench order).
@@ -774,6 +776,34 @@ class Trajectory:
 def instantaneous_robot(robot: Robot) -> Robot:
     """``robot`` with the instantaneous torque limits ``tau_max / 0.7`` (module docstring)."""
     return load_robot(robot.name, torque_scale=robot.torque_scale / AVERAGE_RATIO)
+
+
+def _motion_wrenches(
+    robot: Robot,
+    fast: Robot,
+    q: np.ndarray,
+    dq: np.ndarray,
+    ddq: np.ndarray,
+    contacts: Sequence[ContactState],
+    solver: str,
+    bounds: np.ndarray | None,
+    data,
+) -> WrenchSolution:
+    """Wrenches of one trajectory sample: within ``tau_max`` if possible, else ``tau_max / 0.7``.
+
+    The BRLV QP with the instantaneous limits (``fast``) minimises the BRLV norm in units of
+    ``tau_max / 0.7``, so it trades torque between joints up to 1.43 ``tau_max`` even where a
+    distribution within ``tau_max`` exists: measured on the step ladder (torque scale 0.6),
+    a foot swing whose key poses are both at load 1.0 (a distribution within ``tau_max``
+    holds them) got ``arm_left_4`` at 1.33-1.39 ``tau_max`` on every sample, and its 3 s
+    average failed at every duration. The QP is therefore solved first with the sustainable
+    limits (``robot``), whose solution also satisfies the instantaneous ones, and only where
+    that is infeasible with the instantaneous limits.
+    """
+    sol = dynamic_wrenches(robot, q, dq, ddq, contacts, solver, wrench_bounds=bounds, data=data)
+    if sol.feasible:
+        return sol
+    return dynamic_wrenches(fast, q, dq, ddq, contacts, solver, wrench_bounds=bounds, data=data)
 
 
 def time_trajectory(
@@ -820,10 +850,7 @@ def time_trajectory(
         V[i] = dv * ds[i] / duration
         A[i] = (dd * ds[i] ** 2 + dv * dds[i]) / duration**2
         try:
-            sol = dynamic_wrenches(
-                fast, Q[i], V[i], A[i], path.contacts, solver,
-                wrench_bounds=U[i], data=data,
-            )  # fmt: skip
+            sol = _motion_wrenches(robot, fast, Q[i], V[i], A[i], path.contacts, solver, U[i], data)
         except InfeasibleStance:
             continue
         tau[i], W[i], bmax[i] = sol.tau, sol.wrenches, sol.brlv_max
@@ -858,10 +885,10 @@ def hold_trajectory(
     n = max(round(duration / dt) + 1, 2)
     times = np.linspace(0.0, duration, n)
     contacts = tuple(c for c in state.contacts if _loaded(state, c.limb))
-    sol = dynamic_wrenches(
-        instantaneous_robot(robot), state.q, np.zeros(robot.model.nv),
-        np.zeros(robot.model.nv), contacts, solver,
-    )  # fmt: skip
+    zero = np.zeros(robot.model.nv)
+    sol = _motion_wrenches(
+        robot, instantaneous_robot(robot), state.q, zero, zero, contacts, solver, None, None
+    )
     arrays = (
         times,
         np.tile(state.q, (n, 1)),
