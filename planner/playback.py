@@ -114,11 +114,24 @@ def execute_segment(
     duration = 0.5 * (window[0] + window[1]) if window else float(fallback_duration)
     report = executor.execute(time_trajectory(robot, path, duration, dt=dt), slip_limit=slip_limit)
     ok = window is not None and report.success
-    reason = "" if ok else ("no feasible duration" if window is None else report.reason)
+    reason = "" if ok else (_no_window(timing) if window is None else report.reason)
     return SegmentResult(
         a.phase, b.phase, b.target_limb, window, duration, ok, reason, planned, report, path,
         timing,
     )  # fmt: skip
+
+
+def _no_window(timing: TimingResult) -> str:
+    """``"no feasible duration"`` with what binds at the longest duration tried (the most
+    quasi-static one): e.g. ``"... (8.00 s: instantaneous 1.59 leg_right_3_joint)"``."""
+    p = max(timing.peaks, key=lambda x: x.duration)
+    if not p.contact_ok:
+        what = "no wrenches within the contact limits"
+    elif p.instantaneous > p.average:
+        what = f"instantaneous {p.instantaneous:.2f} {p.joint_instantaneous}"
+    else:
+        what = f"3 s average {p.average:.2f} {p.joint_average}"
+    return f"no feasible duration ({p.duration:.2f} s: {what})"
 
 
 def execute_states(

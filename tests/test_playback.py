@@ -100,3 +100,22 @@ def test_left_hand_reach_makes_its_grasp():
     with Executor(robot, scene.bodies) as ex:
         (seg,) = execute_states(ex, robot, states[4:], scene.bodies)
     assert seg.success, seg.reason
+
+
+def test_no_window_reason_names_the_binding_limit_and_joint():
+    """Without a duration window, the segment's reason says what binds at the longest
+    duration tried (the most quasi-static motion), with the joint."""
+    from planner.connector import TimingResult, TorquePeaks
+    from planner.playback import _no_window
+
+    def timing(*peaks):
+        return TimingResult(np.nan, np.nan, peaks, 0.0, "contact", "", 0.0)
+
+    short = TorquePeaks(1.0, np.inf, np.inf, False, "", "")
+    inst = TorquePeaks(8.0, 1.59, 0.9, True, "leg_right_3_joint", "arm_left_4_joint")
+    avg = TorquePeaks(8.0, 0.8, 1.05, True, "leg_right_3_joint", "arm_left_4_joint")
+    assert _no_window(timing(short, inst)) == (
+        "no feasible duration (8.00 s: instantaneous 1.59 leg_right_3_joint)"
+    )
+    assert _no_window(timing(short, avg)).endswith("3 s average 1.05 arm_left_4_joint)")
+    assert "contact limits" in _no_window(timing(short))
