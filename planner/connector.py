@@ -730,9 +730,9 @@ class Trajectory:
         ddq: accelerations, shape (N, nv), same coordinates [m/s^2, rad/s^2].
         tau: actuated joint torques [N m], shape (N, nu) (``nan`` where no wrenches exist).
         wrenches: contact wrenches [N, N m], shape (N, k, 6), contact frames.
-        brlv_max: ``max |BRLV|`` per sample [-], shape (N,), normalised by ``tau_max`` where
-            a distribution within it exists, else by the instantaneous ``tau_max / 0.7``
-            (:func:`_motion_wrenches`).
+        brlv_max: ``max |BRLV|`` per sample [-], shape (N,), normalised by the instantaneous
+            ``tau_max / 0.7`` (``sustained`` timing: by ``tau_max`` where a distribution
+            within it exists, :func:`_motion_wrenches`).
         wrench_feasible: per sample, the full QP (torque and BRLV limits) was solvable.
         contact_feasible: per sample, wrenches within the contact limits exist at all.
         contacts: the contacts held during the motion (wrench order).
@@ -789,20 +789,25 @@ def _motion_wrenches(
     bounds: np.ndarray | None,
     data,
 ) -> WrenchSolution:
-    """Wrenches of one trajectory sample: within ``tau_max`` if possible, else ``tau_max / 0.7``.
+    """Wrenches of one trajectory sample: the BRLV QP under the instantaneous limits
+    (``fast``); with ``robot`` not ``fast`` (``sustained`` timing), first under ``robot``'s
+    limits and only where that is infeasible under ``fast``'s.
 
-    The BRLV QP with the instantaneous limits (``fast``) minimises the BRLV norm in units of
+    The BRLV QP under the instantaneous limits minimises the BRLV norm in units of
     ``tau_max / 0.7``, so it trades torque between joints up to 1.43 ``tau_max`` even where a
-    distribution within ``tau_max`` exists: measured on the step ladder (torque scale 0.6),
-    a foot swing whose key poses are both at load 1.0 (a distribution within ``tau_max``
-    holds them) got ``arm_left_4`` at 1.33-1.39 ``tau_max`` on every sample, and its 3 s
-    average failed at every duration. The QP is therefore solved first with the sustainable
-    limits (``robot``), whose solution also satisfies the instantaneous ones, and only where
-    that is infeasible with the instantaneous limits.
+    distribution within ``tau_max`` exists: measured on the step ladder (torque scale 0.6,
+    CoP half size 3.5 cm), a foot swing and a hand swing whose key poses are both at load 1.0
+    (distributions within ``tau_max`` hold them) got ``arm_*_4`` at 1.3-1.43 ``tau_max`` on
+    every sample, and the 3 s average failed at every duration. Under ``tau_max`` first, the
+    hand swing has a window; but executed in PyBullet, the distributions at ``tau_max``
+    stand worse than the instantaneous ones (two segments of the default 0.6 plan that
+    executed slipped 23 mm or fell, and the one-hand stance of ``test_executor`` fell), so
+    :mod:`planner.playback` uses them only for a transition without a window otherwise.
     """
-    sol = dynamic_wrenches(robot, q, dq, ddq, contacts, solver, wrench_bounds=bounds, data=data)
-    if sol.feasible:
-        return sol
+    if robot is not fast:
+        sol = dynamic_wrenches(robot, q, dq, ddq, contacts, solver, wrench_bounds=bounds, data=data)
+        if sol.feasible:
+            return sol
     return dynamic_wrenches(fast, q, dq, ddq, contacts, solver, wrench_bounds=bounds, data=data)
 
 
@@ -814,6 +819,7 @@ def time_trajectory(
     dt: float | None = None,
     samples: int = 61,
     solver: str = "daqp",
+    sustained: bool = False,
 ) -> Trajectory:
     """Sample ``path`` over ``duration`` [s] and compute torques and contact wrenches.
 
@@ -824,6 +830,9 @@ def time_trajectory(
         dt: sample spacing [s]; overrides ``samples`` when given.
         samples: number of samples (uniform in time, both ends included).
         solver: QP solver of the dynamic wrench QP.
+        sustained: wrenches within ``tau_max`` where they exist, else within the
+            instantaneous limits (:func:`_motion_wrenches`); default: the BRLV QP under the
+            instantaneous limits.
     """
     if not np.isfinite(duration) or duration <= 0:
         raise InvalidInput("duration", duration, "must be positive and finite [s]")
@@ -850,7 +859,8 @@ def time_trajectory(
         V[i] = dv * ds[i] / duration
         A[i] = (dd * ds[i] ** 2 + dv * dds[i]) / duration**2
         try:
-            sol = _motion_wrenches(robot, fast, Q[i], V[i], A[i], path.contacts, solver, U[i], data)
+            first = robot if sustained else fast
+            sol = _motion_wrenches(first, fast, Q[i], V[i], A[i], path.contacts, solver, U[i], data)
         except InfeasibleStance:
             continue
         tau[i], W[i], bmax[i] = sol.tau, sol.wrenches, sol.brlv_max
@@ -885,10 +895,10 @@ def hold_trajectory(
     n = max(round(duration / dt) + 1, 2)
     times = np.linspace(0.0, duration, n)
     contacts = tuple(c for c in state.contacts if _loaded(state, c.limb))
-    zero = np.zeros(robot.model.nv)
-    sol = _motion_wrenches(
-        robot, instantaneous_robot(robot), state.q, zero, zero, contacts, solver, None, None
-    )
+    sol = dynamic_wrenches(
+        instantaneous_robot(robot), state.q, np.zeros(robot.model.nv),
+        np.zeros(robot.model.nv), contacts, solver,
+    )  # fmt: skip
     arrays = (
         times,
         np.tile(state.q, (n, 1)),
@@ -1047,6 +1057,7 @@ def timing_window(
     samples: int = 61,
     bisections: int = 5,
     solver: str = "daqp",
+    sustained: bool = False,
 ) -> TimingResult:
     """Search the motion time T satisfying both torque limits (paper, IV-B).
 
@@ -1061,13 +1072,16 @@ def timing_window(
         samples: time samples per trajectory.
         bisections: bisection steps per boundary.
         solver: QP solver.
+        sustained: see :func:`time_trajectory`.
     """
     t0 = time.perf_counter()
     cache: dict[float, TorquePeaks] = {}
 
     def peaks(T: float) -> TorquePeaks:
         if T not in cache:
-            tr = time_trajectory(robot, path, T, samples=samples, solver=solver)
+            tr = time_trajectory(
+                robot, path, T, samples=samples, solver=solver, sustained=sustained
+            )
             cache[T] = torque_peaks(robot, tr, hold=hold)
         return cache[T]
 

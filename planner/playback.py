@@ -11,6 +11,13 @@ A segment succeeds when it has a window and its execution has no fall, no lost g
 contact slipping ``slip_limit`` or more and its swing limb at its target at the end (a hand's
 grasp made).
 
+The duration window is searched with the contact wrenches of the BRLV QP under the
+instantaneous limits; for a transition without a window that way, with wrenches within the
+sustainable ``tau_max`` where they exist (``sustained`` timing of
+:func:`~planner.connector.time_trajectory`: that QP lets torques reach 1.43 ``tau_max`` where
+a distribution within ``tau_max`` exists, and the 3 s average then fails at every duration;
+but its distributions execute better in PyBullet, so it stays the first choice).
+
 ``connect_options`` are passed to :func:`~planner.connector.connect` (e.g. its
 ``approach_distance``); the defaults are the connector's.
 
@@ -110,9 +117,15 @@ def execute_segment(
         msg = f"connect: {e}"
         return SegmentResult(a.phase, b.phase, b.target_limb, None, 0.0, False, msg, planned)
     timing = timing_window(robot, path)
+    sustained = False
+    if not timing.feasible:  # wrenches within tau_max first (connector._motion_wrenches)
+        alt = timing_window(robot, path, sustained=True)
+        if alt.feasible:
+            timing, sustained = alt, True
     window = (float(timing.t_min), float(timing.t_max)) if timing.feasible else None
     duration = 0.5 * (window[0] + window[1]) if window else float(fallback_duration)
-    report = executor.execute(time_trajectory(robot, path, duration, dt=dt), slip_limit=slip_limit)
+    traj = time_trajectory(robot, path, duration, dt=dt, sustained=sustained)
+    report = executor.execute(traj, slip_limit=slip_limit)
     ok = window is not None and report.success
     reason = "" if ok else (_no_window(timing) if window is None else report.reason)
     return SegmentResult(

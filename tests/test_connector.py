@@ -152,45 +152,45 @@ def test_moving_average_of_constant_and_short_signals():
     assert avg.max() > 0.5 and avg.min() < 0.5
 
 
-def test_timing_window_fast_instantaneous_slow_within_tau_max():
-    """A too fast swing violates the instantaneous limit (paper, Section IV-B). A slow one is
-    quasi-static: where every posture of the path admits wrenches within ``tau_max`` (the
-    sustainable limit, here at 10 s), the timing QP uses them and the 3 s average is met."""
+def test_timing_window_fast_instantaneous_slow_average():
+    """A too fast swing violates the instantaneous limit, a too slow one the 3 s average
+    (paper, Section IV-B), with a feasible window between."""
     _, robot, _ = climb_step_key_poses()
     path = paths()[1]  # remove -> reach: the right foot swings onto step 1
     fast = torque_peaks(robot, time_trajectory(robot, path, 0.3, samples=41))
     assert fast.instantaneous > 1.0
     timing = timing_window(robot, path, (0.3, 1.0, 2.0, 5.0, 10.0), samples=41, bisections=3)
-    assert timing.feasible and 0.3 < timing.t_min < timing.t_max
+    assert timing.feasible and 0.3 < timing.t_min < timing.t_max < 10.0
     assert timing.limit_below == "instantaneous"
+    assert timing.limit_above == "average"
     for p in timing.peaks:
         assert p.feasible == (timing.t_min <= p.duration <= timing.t_max)
-    slow = time_trajectory(robot, path, 10.0, samples=41)
-    assert np.all(np.abs(slow.tau) <= robot.tau_max * (1 + 1e-6))
-    assert torque_peaks(robot, slow).average <= 1.0 + 1e-6
+    slow = [p for p in timing.peaks if p.duration > timing.t_max]
+    assert all(p.average > 1.0 for p in slow)
 
 
-def test_timing_qp_keeps_torques_within_tau_max_where_possible():
-    """The timing QP first looks for wrenches within the sustainable limit ``tau_max`` and
-    only where there are none within the instantaneous ``tau_max / 0.7``. Minimising the BRLV
-    norm directly under ``tau_max / 0.7`` instead (the former timing QP) put a slow swing's
-    torques above ``tau_max`` although a distribution within it exists, and its 3 s average
-    failed (measured: 1.3-1.4 ``tau_max`` on a 0.6 step-ladder foot swing at every
-    duration)."""
-    from planner.connector import instantaneous_robot
-
+def test_sustained_timing_keeps_torques_within_tau_max_where_possible():
+    """``sustained`` timing looks for wrenches within ``tau_max`` first and only where there
+    are none within the instantaneous ``tau_max / 0.7``. The default BRLV QP under
+    ``tau_max / 0.7`` puts this slow swing's torques above ``tau_max`` although a distribution
+    within it exists at every posture, and its slow durations fail the 3 s average; with
+    ``sustained`` they pass (measured on the 0.6 step ladder: a hand swing with no window
+    otherwise gets one)."""
     _, robot, _ = climb_step_key_poses()
     path = paths()[1]
-    slow = time_trajectory(robot, path, 10.0, samples=41)
+    default = time_trajectory(robot, path, 10.0, samples=41)
+    slow = time_trajectory(robot, path, 10.0, samples=41, sustained=True)
     z = np.zeros(robot.model.nv)
     for q in slow.q[::8]:
-        sustained = dynamic_wrenches(robot, q, z, z, path.contacts)
-        assert sustained.feasible
-    former = [
-        dynamic_wrenches(instantaneous_robot(robot), q, z, z, path.contacts).tau for q in slow.q
-    ]
-    assert np.max(np.abs(former) / robot.tau_max) > 1.0  # what the former QP did
+        assert dynamic_wrenches(robot, q, z, z, path.contacts).feasible
+    assert np.max(np.abs(default.tau) / robot.tau_max) > 1.0
+    assert torque_peaks(robot, default).average > 1.0
     assert np.max(np.abs(slow.tau) / robot.tau_max) <= 1.0 + 1e-6
+    assert torque_peaks(robot, slow).average <= 1.0 + 1e-6
+    timing = timing_window(
+        robot, path, (0.3, 1.0, 2.0, 5.0, 10.0), samples=41, bisections=3, sustained=True
+    )
+    assert timing.feasible and timing.t_max == 10.0 and timing.limit_below == "instantaneous"
 
 
 def test_fast_swing_is_reported_infeasible():
