@@ -632,6 +632,95 @@ def connect(
     )
 
 
+@dataclass(frozen=True)
+class LiftOff:
+    """The best static lift-off posture of a remove transition (:func:`lift_off`).
+
+    Attributes:
+        limb: the removed limb.
+        peak: ``max_j |tau_j| / (tau_max_j / 0.7)`` [-] of the best posture, the removed
+            limb touching its contact with zero wrench (``inf``: no posture has wrenches
+            within the contact limits).
+        fraction: where on the line between the key poses' horizontal CoMs the best posture
+            lies [-] (0: start, 1: end).
+        joint: the joint of ``peak``.
+        q: the best posture (nq,) (``None`` if no IK solved).
+        peaks: ``peak`` per fraction tried.
+    """
+
+    limb: str
+    peak: float
+    fraction: float
+    joint: str
+    q: np.ndarray | None
+    peaks: tuple[float, ...]
+
+    @property
+    def feasible(self) -> bool:
+        """Some posture is within the instantaneous limits (to ``LIMIT_TOL``)."""
+        return self.peak <= 1.0 + LIMIT_TOL
+
+
+def lift_off(
+    robot: Robot,
+    start: RobotState,
+    end: RobotState,
+    bodies: Sequence = (),
+    *,
+    fractions: Sequence[float] = tuple(np.linspace(0.0, 1.0, 11)),
+    ik_iterations: int = 100,
+    solver: str = "daqp",
+) -> LiftOff:
+    """Can the limb removed from ``start`` to ``end`` leave its contact statically?
+
+    Any continuous motion from a key pose with the limb loaded to one with the limb off its
+    contact passes a posture where the limb touches with zero wrench (the lift-off; without
+    toe-off or a jump). This scans such postures: the IK holds all of ``start``'s contacts
+    with the CoM horizontally at ``fractions`` of the way to ``end``'s (warm-started from one
+    fraction to the next), and the static BRLV QP under the instantaneous limits gives the
+    removed limb zero wrench. Measured on the step ladder at torque scale 0.6 (CoP half
+    size 3.5 cm): leaving the ground with the other foot on step 1 (20 cm up, 53 cm ahead)
+    needs the standing knee at 1.6-2.3 ``tau_max`` (1.13-1.6 x the instantaneous limit) at
+    every fraction, also with the CoM raised; leaving step 1 with the other foot on step 3
+    has no wrenches within the contact limits at any fraction. Such a remove key pose has no
+    feasible motion to it, whatever the timing.
+
+    Raises:
+        InvalidInput: ``start`` and ``end`` are not a remove (one contact of ``start``
+            absent from ``end``, no new contact).
+    """
+    gone = [c.limb for c in start.contacts if end.contact(c.limb) is None]
+    new = [c.limb for c in end.contacts if start.contact(c.limb) is None]
+    if len(gone) != 1 or new:
+        raise InvalidInput("end", (gone, new), "a remove releases exactly one contact")
+    limb = gone[0]
+    contacts = tuple(start.contacts)
+    bounds = np.array([0.0 if c.limb == limb else 1.0 for c in contacts])
+    fast = instantaneous_robot(robot)
+    z = np.zeros(robot.model.nv)
+    c0, c1 = np.asarray(start.com, float), np.asarray(end.com, float)
+    q = np.asarray(start.q)
+    best = (np.inf, np.nan, "", None)
+    peaks = []
+    for f in fractions:
+        try:
+            ik = solve_ik(
+                robot, contacts, c0 + f * (c1 - c0), q, bodies,
+                max_iterations=ik_iterations, damping=1e-3,
+            )  # fmt: skip
+            q = np.asarray(ik.q)
+            sol = dynamic_wrenches(fast, q, z, z, contacts, solver, wrench_bounds=bounds)
+        except (InfeasibleStance, PlannerError):
+            peaks.append(np.inf)
+            continue
+        r = np.abs(sol.tau) / fast.tau_max
+        j = int(np.argmax(r))
+        peaks.append(float(r[j]))
+        if r[j] < best[0]:
+            best = (float(r[j]), float(f), robot.joint_names[j], q)
+    return LiftOff(limb, best[0], best[1], best[2], best[3], tuple(peaks))
+
+
 # -- dynamic wrench QP ------------------------------------------------------------------------
 def build_dynamic_wrench_qp(
     robot: Robot,
@@ -1174,6 +1263,7 @@ def plot_knee_torques(
 __all__ = [
     "AVERAGE_RATIO",
     "AVERAGE_WINDOW",
+    "LiftOff",
     "MotionPath",
     "SwingPath",
     "TimingResult",
@@ -1183,6 +1273,7 @@ __all__ = [
     "connect",
     "dynamic_wrenches",
     "hold_trajectory",
+    "lift_off",
     "moving_average",
     "phase",
     "plot_knee_torques",

@@ -21,6 +21,7 @@ from planner.connector import (
     torque_peaks,
 )
 from planner.demos import first_step_key_poses
+from planner.exceptions import InvalidInput
 from planner.robot import GRAVITY, load_robot
 from planner.sequencer import SequencerConfig, plan
 from planner.statics import optimize_brlv
@@ -272,3 +273,27 @@ def test_suspend_paths_have_no_joint_jumps():
         _largest_joint_step(robot, connect(robot, a, b, scene.bodies, **former)) for a, b in pairs
     ]
     assert max(old) > 0.8, old
+
+
+def test_lift_off_scan_tells_feasible_and_infeasible_removes():
+    """``lift_off``: the first step's foot remove (flat ground) and the 0.6 step-ladder plan's
+    first foot remove can leave their contact within the instantaneous limits; the plan's
+    right foot leaving step 1 (the left foot on step 3) has no lift-off posture with
+    wrenches within the contact limits at all, so its remove has no feasible motion."""
+    from planner.connector import lift_off
+
+    scene, robot, (s0, s1, _, _) = climb_step_key_poses()
+    first = lift_off(robot, s0, s1, scene.bodies)
+    assert first.limb == "right_foot" and first.feasible and first.q is not None
+    scene, robot, states = step_ladder_06_plan()
+    removes = [
+        (a, b)
+        for a, b in itertools.pairwise(states)
+        if b.phase == "remove" and b.target_limb.endswith("foot") and a.contact(b.target_limb)
+    ]
+    assert len(removes) >= 3
+    assert lift_off(robot, *removes[0], scene.bodies).feasible
+    last = lift_off(robot, *removes[-1], scene.bodies)
+    assert not last.feasible and last.peak == np.inf and last.q is None
+    with pytest.raises(InvalidInput, match="remove"):
+        lift_off(robot, states[0], states[0], scene.bodies)
