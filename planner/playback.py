@@ -16,7 +16,13 @@ instantaneous limits; for a transition without a window that way, with wrenches 
 sustainable ``tau_max`` where they exist (``sustained`` timing of
 :func:`~planner.connector.time_trajectory`: that QP lets torques reach 1.43 ``tau_max`` where
 a distribution within ``tau_max`` exists, and the 3 s average then fails at every duration;
-but its distributions execute better in PyBullet, so it stays the first choice).
+but its distributions execute better in PyBullet, so it stays the first choice). A segment
+timed that way is executed near the short end of its window, ``(1 + sustained_margin)
+t_min``: its joints sit at ``tau_max`` along the whole motion and the executor's feedback
+saturates there, so the contacts' slip grows with the duration (step ladder, torque scale
+0.6, CoP half size 3.5 cm, a left-hand swing on a one-hand stance, window [2.28, 8.0] s: left
+foot slip 19.4 mm at 2.3 s, 19.7 mm at 2.4 s, 22 mm and the grasp missed by 41 mm at 3.5 s, a
+fall at the window's middle 5.14 s).
 
 ``connect_options`` are passed to :func:`~planner.connector.connect` (e.g. its
 ``approach_distance``); the defaults are the connector's.
@@ -97,6 +103,7 @@ def execute_segment(
     dt: float = 0.01,
     slip_limit: float = 0.02,
     connect_options: Mapping | None = None,
+    sustained_margin: float = 0.05,
 ) -> SegmentResult:
     """Connect, time and execute the motion from key pose ``a`` to ``b`` (module docstring).
 
@@ -109,6 +116,9 @@ def execute_segment(
         dt: sample spacing [s] of the timed trajectory.
         slip_limit: largest contact slip [m] of a successful execution.
         connect_options: keyword arguments of :func:`~planner.connector.connect`.
+        sustained_margin: a segment timed with the ``sustained`` fallback (module docstring)
+            is executed at ``(1 + sustained_margin) t_min`` (or the window's middle if
+            shorter) [-].
     """
     planned = (float(a.brlv_max), float(b.brlv_max))
     try:
@@ -124,6 +134,8 @@ def execute_segment(
             timing, sustained = alt, True
     window = (float(timing.t_min), float(timing.t_max)) if timing.feasible else None
     duration = 0.5 * (window[0] + window[1]) if window else float(fallback_duration)
+    if sustained:  # its joints sit at tau_max all along: as short as the window allows
+        duration = min(duration, (1.0 + sustained_margin) * window[0])
     traj = time_trajectory(robot, path, duration, dt=dt, sustained=sustained)
     report = executor.execute(traj, slip_limit=slip_limit)
     ok = window is not None and report.success
