@@ -119,3 +119,32 @@ def test_no_window_reason_names_the_binding_limit_and_joint():
     )
     assert _no_window(timing(short, avg)).endswith("3 s average 1.05 arm_left_4_joint)")
     assert "contact limits" in _no_window(timing(short))
+
+
+def test_one_hand_swing_executes_with_the_sustained_timing():
+    """The 0.6 step-ladder plan with a 3.5 cm CoP half size (the CoP region inside the
+    tread): its second left-hand swing, on a one-hand stance whose key poses are both at load
+    1.0, has no window with the instantaneous BRLV QP (3 s average 1.3-1.4 on ``arm_*_4`` at
+    every duration), one with the ``sustained`` timing, and executes near its short end."""
+    from planner.connector import connect, timing_window
+    from planner.playback import execute_segment
+    from planner.sequencer import plan
+
+    scene = make_scene("step_ladder", contact_half_size=0.035)
+    robot = load_robot("talos", 0.6)
+    res = plan(scene, robot, config=SequencerConfig(max_backtracks=50))
+    assert res.success, res.reason
+    states = res.plan.states
+    swings = [
+        k
+        for k in range(len(states) - 1)
+        if states[k + 1].phase == "reach" and states[k + 1].target_limb == "left_hand"
+    ]
+    a, b = states[swings[-1]], states[swings[-1] + 1]
+    path = connect(robot, a, b, scene.bodies)
+    assert not timing_window(robot, path).feasible
+    with Executor(robot, scene.bodies) as ex:
+        seg = execute_segment(ex, robot, a, b, scene.bodies)
+    assert seg.window is not None and seg.duration < 0.5 * sum(seg.window)
+    assert seg.success, seg.reason
+    assert max(seg.report.max_slip.values()) < 0.02
