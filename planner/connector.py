@@ -632,6 +632,95 @@ def connect(
     )
 
 
+@dataclass(frozen=True)
+class LiftOff:
+    """The best static lift-off posture of a remove transition (:func:`lift_off`).
+
+    Attributes:
+        limb: the removed limb.
+        peak: ``max_j |tau_j| / (tau_max_j / 0.7)`` [-] of the best posture, the removed
+            limb touching its contact with zero wrench (``inf``: no posture has wrenches
+            within the contact limits).
+        fraction: where on the line between the key poses' horizontal CoMs the best posture
+            lies [-] (0: start, 1: end).
+        joint: the joint of ``peak``.
+        q: the best posture (nq,) (``None`` if no IK solved).
+        peaks: ``peak`` per fraction tried.
+    """
+
+    limb: str
+    peak: float
+    fraction: float
+    joint: str
+    q: np.ndarray | None
+    peaks: tuple[float, ...]
+
+    @property
+    def feasible(self) -> bool:
+        """Some posture is within the instantaneous limits (to ``LIMIT_TOL``)."""
+        return self.peak <= 1.0 + LIMIT_TOL
+
+
+def lift_off(
+    robot: Robot,
+    start: RobotState,
+    end: RobotState,
+    bodies: Sequence = (),
+    *,
+    fractions: Sequence[float] = tuple(np.linspace(0.0, 1.0, 11)),
+    ik_iterations: int = 100,
+    solver: str = "daqp",
+) -> LiftOff:
+    """Can the limb removed from ``start`` to ``end`` leave its contact statically?
+
+    Any continuous motion from a key pose with the limb loaded to one with the limb off its
+    contact passes a posture where the limb touches with zero wrench (the lift-off; without
+    toe-off or a jump). This scans such postures: the IK holds all of ``start``'s contacts
+    with the CoM horizontally at ``fractions`` of the way to ``end``'s (warm-started from one
+    fraction to the next), and the static BRLV QP under the instantaneous limits gives the
+    removed limb zero wrench. Measured on the step ladder at torque scale 0.6 (CoP half
+    size 3.5 cm): leaving the ground with the other foot on step 1 (20 cm up, 53 cm ahead)
+    needs the standing knee at 1.6-2.3 ``tau_max`` (1.13-1.6 x the instantaneous limit) at
+    every fraction, also with the CoM raised; leaving step 1 with the other foot on step 3
+    has no wrenches within the contact limits at any fraction. Such a remove key pose has no
+    feasible motion to it, whatever the timing.
+
+    Raises:
+        InvalidInput: ``start`` and ``end`` are not a remove (one contact of ``start``
+            absent from ``end``, no new contact).
+    """
+    gone = [c.limb for c in start.contacts if end.contact(c.limb) is None]
+    new = [c.limb for c in end.contacts if start.contact(c.limb) is None]
+    if len(gone) != 1 or new:
+        raise InvalidInput("end", (gone, new), "a remove releases exactly one contact")
+    limb = gone[0]
+    contacts = tuple(start.contacts)
+    bounds = np.array([0.0 if c.limb == limb else 1.0 for c in contacts])
+    fast = instantaneous_robot(robot)
+    z = np.zeros(robot.model.nv)
+    c0, c1 = np.asarray(start.com, float), np.asarray(end.com, float)
+    q = np.asarray(start.q)
+    best = (np.inf, np.nan, "", None)
+    peaks = []
+    for f in fractions:
+        try:
+            ik = solve_ik(
+                robot, contacts, c0 + f * (c1 - c0), q, bodies,
+                max_iterations=ik_iterations, damping=1e-3,
+            )  # fmt: skip
+            q = np.asarray(ik.q)
+            sol = dynamic_wrenches(fast, q, z, z, contacts, solver, wrench_bounds=bounds)
+        except (InfeasibleStance, PlannerError):
+            peaks.append(np.inf)
+            continue
+        r = np.abs(sol.tau) / fast.tau_max
+        j = int(np.argmax(r))
+        peaks.append(float(r[j]))
+        if r[j] < best[0]:
+            best = (float(r[j]), float(f), robot.joint_names[j], q)
+    return LiftOff(limb, best[0], best[1], best[2], best[3], tuple(peaks))
+
+
 # -- dynamic wrench QP ------------------------------------------------------------------------
 def build_dynamic_wrench_qp(
     robot: Robot,
@@ -730,7 +819,9 @@ class Trajectory:
         ddq: accelerations, shape (N, nv), same coordinates [m/s^2, rad/s^2].
         tau: actuated joint torques [N m], shape (N, nu) (``nan`` where no wrenches exist).
         wrenches: contact wrenches [N, N m], shape (N, k, 6), contact frames.
-        brlv_max: ``max |BRLV|`` per sample [-], shape (N,).
+        brlv_max: ``max |BRLV|`` per sample [-], shape (N,), normalised by the instantaneous
+            ``tau_max / 0.7`` (``sustained`` timing: by ``tau_max`` where a distribution
+            within it exists, :func:`_motion_wrenches`).
         wrench_feasible: per sample, the full QP (torque and BRLV limits) was solvable.
         contact_feasible: per sample, wrenches within the contact limits exist at all.
         contacts: the contacts held during the motion (wrench order).
@@ -776,6 +867,39 @@ def instantaneous_robot(robot: Robot) -> Robot:
     return load_robot(robot.name, torque_scale=robot.torque_scale / AVERAGE_RATIO)
 
 
+def _motion_wrenches(
+    robot: Robot,
+    fast: Robot,
+    q: np.ndarray,
+    dq: np.ndarray,
+    ddq: np.ndarray,
+    contacts: Sequence[ContactState],
+    solver: str,
+    bounds: np.ndarray | None,
+    data,
+) -> WrenchSolution:
+    """Wrenches of one trajectory sample: the BRLV QP under the instantaneous limits
+    (``fast``); with ``robot`` not ``fast`` (``sustained`` timing), first under ``robot``'s
+    limits and only where that is infeasible under ``fast``'s.
+
+    The BRLV QP under the instantaneous limits minimises the BRLV norm in units of
+    ``tau_max / 0.7``, so it trades torque between joints up to 1.43 ``tau_max`` even where a
+    distribution within ``tau_max`` exists: measured on the step ladder (torque scale 0.6,
+    CoP half size 3.5 cm), a foot swing and a hand swing whose key poses are both at load 1.0
+    (distributions within ``tau_max`` hold them) got ``arm_*_4`` at 1.3-1.43 ``tau_max`` on
+    every sample, and the 3 s average failed at every duration. Under ``tau_max`` first, the
+    hand swing has a window; but executed in PyBullet, the distributions at ``tau_max``
+    stand worse than the instantaneous ones (two segments of the default 0.6 plan that
+    executed slipped 23 mm or fell, and the one-hand stance of ``test_executor`` fell), so
+    :mod:`planner.playback` uses them only for a transition without a window otherwise.
+    """
+    if robot is not fast:
+        sol = dynamic_wrenches(robot, q, dq, ddq, contacts, solver, wrench_bounds=bounds, data=data)
+        if sol.feasible:
+            return sol
+    return dynamic_wrenches(fast, q, dq, ddq, contacts, solver, wrench_bounds=bounds, data=data)
+
+
 def time_trajectory(
     robot: Robot,
     path: MotionPath,
@@ -784,6 +908,7 @@ def time_trajectory(
     dt: float | None = None,
     samples: int = 61,
     solver: str = "daqp",
+    sustained: bool = False,
 ) -> Trajectory:
     """Sample ``path`` over ``duration`` [s] and compute torques and contact wrenches.
 
@@ -794,6 +919,9 @@ def time_trajectory(
         dt: sample spacing [s]; overrides ``samples`` when given.
         samples: number of samples (uniform in time, both ends included).
         solver: QP solver of the dynamic wrench QP.
+        sustained: wrenches within ``tau_max`` where they exist, else within the
+            instantaneous limits (:func:`_motion_wrenches`); default: the BRLV QP under the
+            instantaneous limits.
     """
     if not np.isfinite(duration) or duration <= 0:
         raise InvalidInput("duration", duration, "must be positive and finite [s]")
@@ -820,10 +948,8 @@ def time_trajectory(
         V[i] = dv * ds[i] / duration
         A[i] = (dd * ds[i] ** 2 + dv * dds[i]) / duration**2
         try:
-            sol = dynamic_wrenches(
-                fast, Q[i], V[i], A[i], path.contacts, solver,
-                wrench_bounds=U[i], data=data,
-            )  # fmt: skip
+            first = robot if sustained else fast
+            sol = _motion_wrenches(first, fast, Q[i], V[i], A[i], path.contacts, solver, U[i], data)
         except InfeasibleStance:
             continue
         tau[i], W[i], bmax[i] = sol.tau, sol.wrenches, sol.brlv_max
@@ -1020,6 +1146,7 @@ def timing_window(
     samples: int = 61,
     bisections: int = 5,
     solver: str = "daqp",
+    sustained: bool = False,
 ) -> TimingResult:
     """Search the motion time T satisfying both torque limits (paper, IV-B).
 
@@ -1034,13 +1161,16 @@ def timing_window(
         samples: time samples per trajectory.
         bisections: bisection steps per boundary.
         solver: QP solver.
+        sustained: see :func:`time_trajectory`.
     """
     t0 = time.perf_counter()
     cache: dict[float, TorquePeaks] = {}
 
     def peaks(T: float) -> TorquePeaks:
         if T not in cache:
-            tr = time_trajectory(robot, path, T, samples=samples, solver=solver)
+            tr = time_trajectory(
+                robot, path, T, samples=samples, solver=solver, sustained=sustained
+            )
             cache[T] = torque_peaks(robot, tr, hold=hold)
         return cache[T]
 
@@ -1133,6 +1263,7 @@ def plot_knee_torques(
 __all__ = [
     "AVERAGE_RATIO",
     "AVERAGE_WINDOW",
+    "LiftOff",
     "MotionPath",
     "SwingPath",
     "TimingResult",
@@ -1142,6 +1273,7 @@ __all__ = [
     "connect",
     "dynamic_wrenches",
     "hold_trajectory",
+    "lift_off",
     "moving_average",
     "phase",
     "plot_knee_torques",

@@ -11,6 +11,19 @@ A segment succeeds when it has a window and its execution has no fall, no lost g
 contact slipping ``slip_limit`` or more and its swing limb at its target at the end (a hand's
 grasp made).
 
+The duration window is searched with the contact wrenches of the BRLV QP under the
+instantaneous limits; for a transition without a window that way, with wrenches within the
+sustainable ``tau_max`` where they exist (``sustained`` timing of
+:func:`~planner.connector.time_trajectory`: that QP lets torques reach 1.43 ``tau_max`` where
+a distribution within ``tau_max`` exists, and the 3 s average then fails at every duration;
+but its distributions execute better in PyBullet, so it stays the first choice). A segment
+timed that way is executed near the short end of its window, ``(1 + sustained_margin)
+t_min``: its joints sit at ``tau_max`` along the whole motion and the executor's feedback
+saturates there, so the contacts' slip grows with the duration (step ladder, torque scale
+0.6, CoP half size 3.5 cm, a left-hand swing on a one-hand stance, window [2.28, 8.0] s: left
+foot slip 19.4 mm at 2.3 s, 19.7 mm at 2.4 s, 22 mm and the grasp missed by 41 mm at 3.5 s, a
+fall at the window's middle 5.14 s).
+
 ``connect_options`` are passed to :func:`~planner.connector.connect` (e.g. its
 ``approach_distance``); the defaults are the connector's.
 
@@ -90,6 +103,7 @@ def execute_segment(
     dt: float = 0.01,
     slip_limit: float = 0.02,
     connect_options: Mapping | None = None,
+    sustained_margin: float = 0.05,
 ) -> SegmentResult:
     """Connect, time and execute the motion from key pose ``a`` to ``b`` (module docstring).
 
@@ -102,6 +116,9 @@ def execute_segment(
         dt: sample spacing [s] of the timed trajectory.
         slip_limit: largest contact slip [m] of a successful execution.
         connect_options: keyword arguments of :func:`~planner.connector.connect`.
+        sustained_margin: a segment timed with the ``sustained`` fallback (module docstring)
+            is executed at ``(1 + sustained_margin) t_min`` (or the window's middle if
+            shorter) [-].
     """
     planned = (float(a.brlv_max), float(b.brlv_max))
     try:
@@ -110,15 +127,36 @@ def execute_segment(
         msg = f"connect: {e}"
         return SegmentResult(a.phase, b.phase, b.target_limb, None, 0.0, False, msg, planned)
     timing = timing_window(robot, path)
+    sustained = False
+    if not timing.feasible:  # wrenches within tau_max first (connector._motion_wrenches)
+        alt = timing_window(robot, path, sustained=True)
+        if alt.feasible:
+            timing, sustained = alt, True
     window = (float(timing.t_min), float(timing.t_max)) if timing.feasible else None
     duration = 0.5 * (window[0] + window[1]) if window else float(fallback_duration)
-    report = executor.execute(time_trajectory(robot, path, duration, dt=dt), slip_limit=slip_limit)
+    if sustained:  # its joints sit at tau_max all along: as short as the window allows
+        duration = min(duration, (1.0 + sustained_margin) * window[0])
+    traj = time_trajectory(robot, path, duration, dt=dt, sustained=sustained)
+    report = executor.execute(traj, slip_limit=slip_limit)
     ok = window is not None and report.success
-    reason = "" if ok else ("no feasible duration" if window is None else report.reason)
+    reason = "" if ok else (_no_window(timing) if window is None else report.reason)
     return SegmentResult(
         a.phase, b.phase, b.target_limb, window, duration, ok, reason, planned, report, path,
         timing,
     )  # fmt: skip
+
+
+def _no_window(timing: TimingResult) -> str:
+    """``"no feasible duration"`` with what binds at the longest duration tried (the most
+    quasi-static one): e.g. ``"... (8.00 s: instantaneous 1.59 leg_right_3_joint)"``."""
+    p = max(timing.peaks, key=lambda x: x.duration)
+    if not p.contact_ok:
+        what = "no wrenches within the contact limits"
+    elif p.instantaneous > p.average:
+        what = f"instantaneous {p.instantaneous:.2f} {p.joint_instantaneous}"
+    else:
+        what = f"3 s average {p.average:.2f} {p.joint_average}"
+    return f"no feasible duration ({p.duration:.2f} s: {what})"
 
 
 def execute_states(

@@ -21,6 +21,7 @@ from planner.connector import (
     torque_peaks,
 )
 from planner.demos import first_step_key_poses
+from planner.exceptions import InvalidInput
 from planner.robot import GRAVITY, load_robot
 from planner.sequencer import SequencerConfig, plan
 from planner.statics import optimize_brlv
@@ -169,6 +170,30 @@ def test_timing_window_fast_instantaneous_slow_average():
     assert all(p.average > 1.0 for p in slow)
 
 
+def test_sustained_timing_keeps_torques_within_tau_max_where_possible():
+    """``sustained`` timing looks for wrenches within ``tau_max`` first and only where there
+    are none within the instantaneous ``tau_max / 0.7``. The default BRLV QP under
+    ``tau_max / 0.7`` puts this slow swing's torques above ``tau_max`` although a distribution
+    within it exists at every posture, and its slow durations fail the 3 s average; with
+    ``sustained`` they pass (measured on the 0.6 step ladder: a hand swing with no window
+    otherwise gets one)."""
+    _, robot, _ = climb_step_key_poses()
+    path = paths()[1]
+    default = time_trajectory(robot, path, 10.0, samples=41)
+    slow = time_trajectory(robot, path, 10.0, samples=41, sustained=True)
+    z = np.zeros(robot.model.nv)
+    for q in slow.q[::8]:
+        assert dynamic_wrenches(robot, q, z, z, path.contacts).feasible
+    assert np.max(np.abs(default.tau) / robot.tau_max) > 1.0
+    assert torque_peaks(robot, default).average > 1.0
+    assert np.max(np.abs(slow.tau) / robot.tau_max) <= 1.0 + 1e-6
+    assert torque_peaks(robot, slow).average <= 1.0 + 1e-6
+    timing = timing_window(
+        robot, path, (0.3, 1.0, 2.0, 5.0, 10.0), samples=41, bisections=3, sustained=True
+    )
+    assert timing.feasible and timing.t_max == 10.0 and timing.limit_below == "instantaneous"
+
+
 def test_fast_swing_is_reported_infeasible():
     """A swing much faster than its window breaks the instantaneous or the contact limits."""
     _, robot, _ = climb_step_key_poses()
@@ -248,3 +273,27 @@ def test_suspend_paths_have_no_joint_jumps():
         _largest_joint_step(robot, connect(robot, a, b, scene.bodies, **former)) for a, b in pairs
     ]
     assert max(old) > 0.8, old
+
+
+def test_lift_off_scan_tells_feasible_and_infeasible_removes():
+    """``lift_off``: the first step's foot remove (flat ground) and the 0.6 step-ladder plan's
+    first foot remove can leave their contact within the instantaneous limits; the plan's
+    right foot leaving step 1 (the left foot on step 3) has no lift-off posture with
+    wrenches within the contact limits at all, so its remove has no feasible motion."""
+    from planner.connector import lift_off
+
+    scene, robot, (s0, s1, _, _) = climb_step_key_poses()
+    first = lift_off(robot, s0, s1, scene.bodies)
+    assert first.limb == "right_foot" and first.feasible and first.q is not None
+    scene, robot, states = step_ladder_06_plan()
+    removes = [
+        (a, b)
+        for a, b in itertools.pairwise(states)
+        if b.phase == "remove" and b.target_limb.endswith("foot") and a.contact(b.target_limb)
+    ]
+    assert len(removes) >= 3
+    assert lift_off(robot, *removes[0], scene.bodies).feasible
+    last = lift_off(robot, *removes[-1], scene.bodies)
+    assert not last.feasible and last.peak == np.inf and last.q is None
+    with pytest.raises(InvalidInput, match="remove"):
+        lift_off(robot, states[0], states[0], scene.bodies)

@@ -100,3 +100,51 @@ def test_left_hand_reach_makes_its_grasp():
     with Executor(robot, scene.bodies) as ex:
         (seg,) = execute_states(ex, robot, states[4:], scene.bodies)
     assert seg.success, seg.reason
+
+
+def test_no_window_reason_names_the_binding_limit_and_joint():
+    """Without a duration window, the segment's reason says what binds at the longest
+    duration tried (the most quasi-static motion), with the joint."""
+    from planner.connector import TimingResult, TorquePeaks
+    from planner.playback import _no_window
+
+    def timing(*peaks):
+        return TimingResult(np.nan, np.nan, peaks, 0.0, "contact", "", 0.0)
+
+    short = TorquePeaks(1.0, np.inf, np.inf, False, "", "")
+    inst = TorquePeaks(8.0, 1.59, 0.9, True, "leg_right_3_joint", "arm_left_4_joint")
+    avg = TorquePeaks(8.0, 0.8, 1.05, True, "leg_right_3_joint", "arm_left_4_joint")
+    assert _no_window(timing(short, inst)) == (
+        "no feasible duration (8.00 s: instantaneous 1.59 leg_right_3_joint)"
+    )
+    assert _no_window(timing(short, avg)).endswith("3 s average 1.05 arm_left_4_joint)")
+    assert "contact limits" in _no_window(timing(short))
+
+
+def test_one_hand_swing_executes_with_the_sustained_timing():
+    """The 0.6 step-ladder plan with a 3.5 cm CoP half size (the CoP region inside the
+    tread): its second left-hand swing, on a one-hand stance whose key poses are both at load
+    1.0, has no window with the instantaneous BRLV QP (3 s average 1.3-1.4 on ``arm_*_4`` at
+    every duration), one with the ``sustained`` timing, and executes near its short end."""
+    from planner.connector import connect, timing_window
+    from planner.playback import execute_segment
+    from planner.sequencer import plan
+
+    scene = make_scene("step_ladder", contact_half_size=0.035)
+    robot = load_robot("talos", 0.6)
+    res = plan(scene, robot, config=SequencerConfig(max_backtracks=50))
+    assert res.success, res.reason
+    states = res.plan.states
+    swings = [
+        k
+        for k in range(len(states) - 1)
+        if states[k + 1].phase == "reach" and states[k + 1].target_limb == "left_hand"
+    ]
+    a, b = states[swings[-1]], states[swings[-1] + 1]
+    path = connect(robot, a, b, scene.bodies)
+    assert not timing_window(robot, path).feasible
+    with Executor(robot, scene.bodies) as ex:
+        seg = execute_segment(ex, robot, a, b, scene.bodies)
+    assert seg.window is not None and seg.duration < 0.5 * sum(seg.window)
+    assert seg.success, seg.reason
+    assert max(seg.report.max_slip.values()) < 0.02
