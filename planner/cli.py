@@ -276,6 +276,11 @@ def plan_main(argv=None) -> int:
         metavar="KEY=VALUE",
         help="scene generator parameter (repeatable), e.g. base_distance=0.15",
     )
+    ap.add_argument(
+        "--remove-touching",
+        action="store_true",
+        help="remove states keep the limb on its contact, unloaded (SequencerConfig)",
+    )
     ap.add_argument("--execute", action="store_true", help="execute the plan in PyBullet")
     args = ap.parse_args(argv)
     console = Console(width=110)
@@ -286,7 +291,11 @@ def plan_main(argv=None) -> int:
         scene = make_scene(args.scene, **params)
         ts = args.torque_scale if args.torque_scale is not None else scene.planner["torque_scale"]
         robot = load_robot(args.robot, torque_scale=ts)
-        cfg = SequencerConfig(max_time=args.max_time, max_backtracks=args.max_backtracks)
+        cfg = SequencerConfig(
+            max_time=args.max_time,
+            max_backtracks=args.max_backtracks,
+            remove_touching=args.remove_touching,
+        )
         with console.status(f"planning {args.scene} with {args.robot} (tau x {ts})..."):
             result = plan(scene, robot, config=cfg)
     except PlannerError as e:

@@ -239,6 +239,7 @@ def optimize_robot_state(
     config: OptimizerConfig | None = None,
     phase: str = "initial",
     target_limb: str | None = None,
+    touching: Sequence[ContactState] = (),
 ) -> OptimizerResult:
     """Algorithm 1: a static state on ``contacts`` that minimises the BRLV.
 
@@ -261,6 +262,9 @@ def optimize_robot_state(
         com_init: first CoM target [m], world (default: the CoM at ``q_init``).
         config: algorithm parameters.
         phase, target_limb: labels copied into the returned state.
+        touching: contacts the IK holds like ``contacts`` but that carry no wrench (not in
+            the wrench QP, not in the returned state's contacts): a limb being removed keeps
+            touching its surface while its load is taken off.
     """
     cfg = config or OptimizerConfig()
     t_start = time.perf_counter()
@@ -269,11 +273,14 @@ def optimize_robot_state(
     c = pin.centerOfMass(model, data, q).copy() if com_init is None else np.array(com_init, float)
     if c.shape != (3,) or not np.all(np.isfinite(c)):
         raise InvalidInput("com_init", com_init, "must be a finite 3-vector [m]")
+    ik_contacts = (*contacts, *touching)
+    if len({ct.limb for ct in ik_contacts}) != len(ik_contacts):
+        raise InvalidInput("touching", [ct.limb for ct in touching], "limbs already in contacts")
     centroid = np.mean([ct.position for ct in contacts], axis=0)
     holds: tuple[ContactState, ...] = ()
     if cfg.free_limb_hold > 0:
         pin.framesForwardKinematics(model, data, q)
-        in_contact = {ct.limb for ct in contacts}
+        in_contact = {ct.limb for ct in ik_contacts}
         holds = tuple(
             ContactState(
                 name,
@@ -292,7 +299,7 @@ def optimize_robot_state(
         t0 = time.perf_counter()
         ik = solve_ik(
             robot,
-            contacts,
+            ik_contacts,
             target,
             q_start,
             bodies,

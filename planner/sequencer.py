@@ -98,6 +98,16 @@ class SequencerConfig:
             this distance [m] of the contact point (the limb's distal links sit there) are
             not offered to the selector (0: off). On the rock wall, faces under or behind
             other rocks: the reach IK ended with the arm 5-15 cm inside rocks.
+        remove_touching: the remove state keeps the removed limb on its contact, unloaded
+            (the lift-off posture, which every continuous motion from the loaded to the lifted
+            limb passes without toe-off or a jump); the swing lifts it. Otherwise the limb is
+            lifted by ``approach_distance`` in the remove state: measured on the 0.6
+            step-ladder plan, its foot removes then had no feasible motion (the standing knee
+            at 1.6 x tau_max, or no wrenches within the contact limits, at every CoM on the
+            way to the remove state). Off by default for now: with it the car entry at 1.0 x
+            climbs (31 states, 19 backtracks), but the step ladder stops at the left foot's
+            remove from the floor (at 0.6 x no static lift-off exists; at 1.0 x its reach
+            ends at max |BRLV| 1.075).
     """
 
     optimizer: OptimizerConfig = field(default_factory=lambda: OptimizerConfig(max_iterations=20))
@@ -119,6 +129,7 @@ class SequencerConfig:
     torque_trust_region: float = 0.05
     torque_iterations: int = 80
     approach_clearance: float = 0.1
+    remove_touching: bool = False
 
 
 def sequencer_config_from_dict(data: dict) -> SequencerConfig:
@@ -331,7 +342,7 @@ class _Sequencer:
         return bool(ok)
 
     # -- the three steps -------------------------------------------------------------------
-    def optimize(self, contacts, q, com, phase, limb) -> RobotState | None:
+    def optimize(self, contacts, q, com, phase, limb, touching=()) -> RobotState | None:
         """Algorithm 1; the state if feasible, else ``None`` (failure kept in ``last_failure``)."""
         self.check_budget()
         self.optimizer_calls += 1
@@ -347,6 +358,7 @@ class _Sequencer:
                 config=self.cfg.optimizer,
                 phase=phase,
                 target_limb=limb,
+                touching=touching,
             )
         except PlannerError as e:
             self.last_reason = str(e)
@@ -368,6 +380,8 @@ class _Sequencer:
         # lift the limb off its surface first: once released, its links are collision-checked
         # against the body they were touching
         c = current.contact(limb)
+        if self.cfg.remove_touching:
+            return self.optimize(supports, current.q, current.com, "remove", limb, (c,)), True
         lifted = replace(c, position=c.position + self.cfg.approach_distance * c.normal)
         q = self._ik(_sorted([*supports, lifted]), current.com, current.q, self.bodies)
         q = current.q if q is None else q
