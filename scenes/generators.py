@@ -570,12 +570,12 @@ def rock_wall(
     min_foot_support: float = 0.03,
     footholds: int = 12,
     foothold_size: tuple[float, float] = (0.18, 0.20),
-    foothold_band: tuple[float, float, float] = (0.9, 0.2, 1.9),
+    foothold_band: tuple[float, float, float] = (1.2, 0.2, 1.9),
     foothold_inner: float = 0.05,
     foothold_tilt_deg: float = 10.0,
     foothold_protrusion: tuple[float, float] = (0.92, 0.97),
     foothold_redraws: int = 20,
-    foothold_space: tuple[float, float, float] = (0.3, 0.1, 0.45),
+    foothold_space: tuple[float, float, float] = (0.3, 0.15, 0.7),
 ) -> Scene:
     """The paper's random rock wall (Fig. 10): 150 cubes of 0.10-0.20 m on a 1.5 x 3.0 m wall.
 
@@ -616,6 +616,15 @@ def rock_wall(
     on another) are redrawn, up to ``foothold_redraws`` times, while their bounding box
     reaches into the space a foot needs above a foothold (``foothold_space``: depth from
     the wall, half width, height above its top [m]; from 5 cm below the top). Seeded.
+    That space is the stepping leg's, not only the foot's: with 0.45 m x 0.10 m and a 0.9 m
+    band, the thigh or shin of a leg stepping onto a foothold hit the same-side foothold
+    0.2-0.3 m above it (no collision-free reach posture for the first foot move; seen on
+    seeds 1 and 3); hence 0.7 m x 0.15 m over a 1.2 m band (footholds up to 0.6 m from the
+    centre line of the 1.5 m wall). The redraws do not always find a free place (the last draw then
+    stands): on seeds 0-19, 0-3 rocks still reach into the space above each of the four
+    lowest footholds (1-16 with the former 0.45 m x 0.10 m over 0.9 m). The random rocks
+    redrawn out of that space bury more of each other's faces: seed 0 has 245 candidates
+    (156 hand) instead of 330 (208).
     """
     if seed is None:
         seed = int(np.random.SeedSequence().entropy % (2**63))

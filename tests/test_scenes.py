@@ -442,6 +442,32 @@ def test_rock_walls_have_footholds_up_the_climb():
         assert holds[:, 2].min() <= 0.40 and holds[:, 2].max() >= 1.5, seed
 
 
+def _rocks_above(rocks, hold, space=(0.3, 0.15, 0.7), wall_x=0.5) -> int:
+    """Rocks whose bounding box reaches into ``space`` (depth from the wall, half width,
+    height) above ``hold``'s top, from 5 cm below it."""
+    top = hold.position[2] + hold.size[0] / 2 * np.abs(hold.rotation[2]).sum()
+    lo = np.array([wall_x - space[0], hold.position[1] - space[1], top - 0.05])
+    hi = np.array([wall_x, hold.position[1] + space[1], top + space[2]])
+    n = 0
+    for r in rocks:
+        if r is hold:
+            continue
+        ext = r.size[0] / 2 * np.abs(r.rotation).sum(axis=1)
+        n += bool(np.all((r.position > lo - ext) & (r.position < hi + ext)))
+    return n
+
+
+def test_rock_wall_leaves_the_stepping_leg_room_above_the_low_footholds():
+    """Seeds 0-9: at most 3 rocks reach into the 0.7 m x 0.3 m space a stepping leg's
+    thigh and shin need above each of the four lowest footholds (the former 0.45 m x 0.10 m
+    keep-out over a 0.9 m band left up to 16 there, the same-side foothold 0.2-0.3 m above
+    among them, and the first foot move found no collision-free reach)."""
+    for seed in range(10):
+        rocks = _rocks(make_scene("rock_wall", seed=seed))
+        counts = [_rocks_above(rocks, rocks[i]) for i in range(4)]
+        assert max(counts) <= 3, (seed, counts)
+
+
 # -- car entry ---------------------------------------------------------------------------------
 def test_car_entry_geometry_and_goal():
     """A 0.30 m sill, a car floor, a seat and a bar at 1.4 m; goal: both feet on the car floor."""
