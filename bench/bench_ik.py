@@ -14,6 +14,7 @@ import time
 
 import numpy as np
 import pinocchio as pin
+from _linearisation import linearisation_times
 
 from planner.contact import ContactState
 from planner.geometry import Box
@@ -61,35 +62,11 @@ def _median_ms(fn) -> tuple[float, object]:
 def _linearisation_us(robot, contacts, com, bodies) -> tuple[float, float, float]:
     """Median times [us] of the collision-pair searches (``CollisionChecker.nearby``) and of
     the constraint rows (``constraint_rows``) of one cold solve, and the mean GJK calls."""
-    checker = collision_checker(robot, bodies)
-    times: dict = {"nearby": [], "constraint_rows": []}
-    gjk = []
-
-    def timed(name):
-        inner = getattr(checker, name)
-
-        def run(*args, **kwargs):
-            n0, t0 = checker.gjk_calls, time.perf_counter()
-            out = inner(*args, **kwargs)
-            times[name].append(time.perf_counter() - t0)
-            if name == "nearby":
-                gjk.append(checker.gjk_calls - n0)
-            return out
-
-        return run
-
-    checker.nearby = timed("nearby")
-    checker.constraint_rows = timed("constraint_rows")
-    try:
-        clear_linearisation_caches()
-        solve_ik(robot, contacts, com, robot.q_reference, bodies)
-    finally:
-        del checker.nearby, checker.constraint_rows
-    return (
-        1e6 * statistics.median(times["nearby"]),
-        1e6 * statistics.median(times["constraint_rows"]),
-        statistics.mean(gjk),
+    nearby, rows, gjk = linearisation_times(
+        collision_checker(robot, bodies),
+        lambda: solve_ik(robot, contacts, com, robot.q_reference, bodies),
     )
+    return 1e6 * statistics.median(nearby), 1e6 * statistics.median(rows), statistics.mean(gjk)
 
 
 def main() -> None:

@@ -19,6 +19,7 @@ import statistics
 import time
 
 import numpy as np
+from _linearisation import linearisation_times
 
 from planner.brlv import compute_brlv
 from planner.cli import balance_problem
@@ -44,31 +45,11 @@ def linearisation_cost(robot, contacts, q0, c0, bodies) -> tuple[float, float, l
     """Median wall times [s] of ``CollisionChecker.nearby`` (bounds, GJK calls, witness
     points) and of ``CollisionChecker.constraint_rows`` over the calls of one balance
     optimisation, and the GJK calls of each ``nearby``."""
-    checker = collision_checker(robot, bodies)
-    times: dict = {"nearby": [], "constraint_rows": []}
-    gjk = []
-
-    def timed(name):
-        inner = getattr(checker, name)
-
-        def run(*args, **kwargs):
-            n0, t0 = checker.gjk_calls, time.perf_counter()
-            out = inner(*args, **kwargs)
-            times[name].append(time.perf_counter() - t0)
-            if name == "nearby":
-                gjk.append(checker.gjk_calls - n0)
-            return out
-
-        return run
-
-    checker.nearby = timed("nearby")
-    checker.constraint_rows = timed("constraint_rows")
-    try:
-        clear_linearisation_caches()
-        optimize_robot_state(robot, contacts, q0, bodies, com_init=c0)
-    finally:
-        del checker.nearby, checker.constraint_rows
-    return statistics.median(times["nearby"]), statistics.median(times["constraint_rows"]), gjk
+    nearby, rows, gjk = linearisation_times(
+        collision_checker(robot, bodies),
+        lambda: optimize_robot_state(robot, contacts, q0, bodies, com_init=c0),
+    )
+    return statistics.median(nearby), statistics.median(rows), gjk
 
 
 def wrench_qp_parts(robot, q, contacts, result) -> list[tuple[str, float, str]]:
