@@ -27,7 +27,6 @@ limb in contact against the bodies its target lies on (see :mod:`planner.collisi
 
 from __future__ import annotations
 
-import ctypes
 import math
 from collections import OrderedDict
 from collections.abc import Sequence
@@ -40,6 +39,7 @@ import qpsolvers
 
 from planner.collision import CollisionChecker
 from planner.contact import ContactState
+from planner.daqp_direct import solve_daqp
 from planner.exceptions import IKNotConverged, InvalidInput, SolverNotFound, UnreachableContact
 from planner.robot import Robot
 
@@ -245,25 +245,6 @@ def _rows(checker, d, lin: _Linearisation, margin, gain, pinned):
     return lin.rows[1], lin.rows[2]
 
 
-def _daqp(P, g, G, h, lb, ub):
-    """``qpsolvers.solve_qp(P, g, G, h, lb=lb, ub=ub, solver="daqp")`` without its problem
-    checks (~40 us a call): the same arrays handed to ``daqp.solve`` (box bounds first, then
-    ``G x <= h`` rows with lower bound -1e30, no equalities), so the same ``x``.
-
-    Returns:
-        x (n,), or ``None`` when DAQP reports no solution.
-    """
-    import daqp  # present whenever qpsolvers lists "daqp"
-
-    n_box, n_ineq = len(lb), len(h)
-    upper = np.concatenate([ub, h])
-    lower = np.concatenate([lb, np.full(n_ineq, -1e30)])
-    A = G if n_ineq else np.zeros((0, len(g)))
-    sense = np.zeros(n_box + n_ineq, dtype=ctypes.c_int)
-    x, _, exitflag, _ = daqp.solve(P, g, A, upper, lower, sense)
-    return x if exitflag > 0 else None
-
-
 def _solve_step(P, g, G, h, lb, ub, solver):
     """QP step, checked; on failure a retry with non-negative ``h``, then damped least squares.
 
@@ -275,7 +256,7 @@ def _solve_step(P, g, G, h, lb, ub, solver):
             break
         try:
             if solver == "daqp":
-                x = _daqp(P, g, G, hh, lb, ub)
+                x = solve_daqp(P, g, G, hh, lb=lb, ub=ub)
             else:
                 x = qpsolvers.solve_qp(
                     P,

@@ -42,6 +42,7 @@ import scipy.sparse
 
 from planner.brlv import BRLV, compute_brlv
 from planner.contact import ContactState
+from planner.daqp_direct import solve_daqp_problem
 from planner.exceptions import InfeasibleStance, InvalidInput, NoSolutionFound, SolverNotFound
 from planner.robot import GRAVITY, Robot
 
@@ -351,42 +352,12 @@ def _sparse(problem: qpsolvers.Problem) -> qpsolvers.Problem:
     )
 
 
-def _daqp(problem: qpsolvers.Problem, stacked: np.ndarray | None = None) -> np.ndarray | None:
-    """``qpsolvers.solve_problem(problem, "daqp")`` without its wrapper (~15 us a call).
-
-    The arrays qpsolvers would hand to ``daqp.solve``: rows ``[box; G; A]`` with upper bounds
-    ``[ub; h; b]``, lower bounds ``[lb; -1e30; -1e30]`` and sense 5 (equality) on the ``A``
-    rows, so the same ``x`` bit for bit (``tests/test_statics.py``). ``stacked``, if given,
-    is ``[G; A]`` as one array (:attr:`WrenchQP.stacked`).
-
-    Returns:
-        x (n,), or ``None`` when DAQP reports no solution.
-    """
-    import daqp  # present whenever qpsolvers lists "daqp"
-
-    G, h, A, b = problem.G, problem.h, problem.A, problem.b
-    n_box = 0 if problem.ub is None else len(problem.ub)
-    n_ineq = len(h)
-    upper = np.empty(n_box + n_ineq + len(b))
-    lower = np.full(len(upper), -1e30)
-    if n_box:
-        upper[:n_box] = problem.ub
-        lower[:n_box] = problem.lb
-    upper[n_box : n_box + n_ineq] = h
-    upper[n_box + n_ineq :] = b
-    sense = np.zeros(len(upper), dtype=np.intc)  # C int, as ctypes.c_int
-    sense[n_box + n_ineq :] = 5
-    GA = np.vstack((G, A)) if stacked is None else stacked
-    x, _, exitflag, _ = daqp.solve(problem.P, problem.q, GA, upper, lower, sense)
-    return x if exitflag > 0 else None
-
-
 def _solve(qp: WrenchQP, solver: str) -> tuple[np.ndarray | None, float]:
     opts = _SOLVER_OPTIONS.get(solver, {})
     t0 = time.perf_counter()
     try:
         if solver == "daqp":
-            x = _daqp(qp.problem, qp.stacked)
+            x = solve_daqp_problem(qp.problem, qp.stacked)
         else:
             problem = _sparse(qp.problem) if solver in _SPARSE_SOLVERS else qp.problem
             with warnings.catch_warnings():  # osqp's pending change of a default, not ours

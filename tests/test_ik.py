@@ -198,10 +198,11 @@ def test_direct_daqp_call_equals_qpsolvers():
     inequality rows, active and inactive), and None where qpsolvers returns None."""
     import qpsolvers
 
-    from planner.ik import _daqp
+    from planner.daqp_direct import solve_daqp
 
-    if "daqp" not in qpsolvers.available_solvers:
-        pytest.skip("daqp not installed")
+    def _daqp(P, g, G, h, lb, ub):  # the IK's call
+        return solve_daqp(P, g, G, h, lb=lb, ub=ub)
+
     rng = np.random.default_rng(0)
     for trial in range(20):
         n, k = 12, trial % 5 * 3

@@ -199,12 +199,11 @@ def test_build_equals_the_plain_construction(talos, torque_limits, bounds, weigh
             np.testing.assert_allclose(got, ref, rtol=0, atol=1e-12, err_msg=name)
 
 
-@pytest.mark.skipif("daqp" not in qpsolvers.available_solvers, reason="daqp not installed")
 @pytest.mark.parametrize("torque_limits", [True, False])
 def test_direct_daqp_call_equals_qpsolvers(talos, torque_limits):
     """The direct DAQP call returns qpsolvers' x bit for bit (with and without box bounds,
-    and None for both when the QP is infeasible)."""
-    from planner.statics import _daqp
+    and None for both when the QP is infeasible); daqp is a required dependency."""
+    from planner.daqp_direct import solve_daqp_problem as _daqp
 
     q, contacts = _four_contact_state(talos)
     rng = np.random.default_rng(2)
