@@ -377,11 +377,11 @@ class _Sequencer:
         if not supports:
             self.last_failure, self.last_reason = None, "no contact would be left"
             return None, True
+        c = current.contact(limb)
+        if self.cfg.remove_touching:  # the limb stays on its contact, carrying no wrench
+            return self.optimize(supports, current.q, current.com, "remove", limb, (c,)), True
         # lift the limb off its surface first: once released, its links are collision-checked
         # against the body they were touching
-        c = current.contact(limb)
-        if self.cfg.remove_touching:
-            return self.optimize(supports, current.q, current.com, "remove", limb, (c,)), True
         lifted = replace(c, position=c.position + self.cfg.approach_distance * c.normal)
         q = self._ik(_sorted([*supports, lifted]), current.com, current.q, self.bodies)
         q = current.q if q is None else q
