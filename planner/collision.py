@@ -304,19 +304,35 @@ class CollisionChecker:
         self._res = coal.DistanceResult()
         self._support = _support_columns(self.model)
         self._mask_cache: dict = {}
+        # every pair as one flat list of geometry indices (body k is geometry S + k):
+        # the environment pairs (shape-major, as np.argwhere over (S, B)), then the self pairs
         sp = self.shapes.self_pairs
-        radii = self.shapes.radii
-        self._env_radii = radii[:, None] + self._brad[None]  # (S, B) [m]
-        self._self_radii = radii[sp[:, 0]] + radii[sp[:, 1]]  # (P,) [m]
-        n_geoms = len(self.shapes.shapes) + len(self.bodies)
-        self._self_flat = sp[:, 0] * n_geoms + sp[:, 1]  # indices into (S + B, S + B)
+        n_s, n_b = len(self.shapes.shapes), len(self.bodies)
+        env_a, env_b = np.divmod(np.arange(n_s * n_b), max(n_b, 1))
+        self._pair_ga = np.concatenate([env_a, sp[:, 0]]).astype(int)
+        self._pair_gb = np.concatenate([env_b + n_s, sp[:, 1]]).astype(int)
+        self._n_env = n_s * n_b
+        radii = np.concatenate([self.shapes.radii, self._brad])  # per geometry [m]
+        # pair gap = centre distance - _pair_pad [m]; centre distances from a Gram matrix
+        self._pair_pad = radii[self._pair_ga] + radii[self._pair_gb] + CENTRE_SLACK  # (N,)
+        self._pair_flat = self._pair_ga * (n_s + n_b) + self._pair_gb  # into (S+B, S+B)
+        self._centres_world = np.zeros((n_s + n_b, 3))  # scratch; the bodies' rows fixed
+        self._centres_world[n_s:] = self._bpos
+        # joints carrying shapes, and each shape's bounding centre, homogeneous, (4, S)
+        self._frame_joints, self._frame_of_shape = np.unique(
+            self.shapes.joints, return_inverse=True
+        )
+        self._frame_joints = self._frame_joints.tolist()
+        self._centres_h = np.vstack([self.shapes.centres.T, np.ones(n_s)])
+        # centre s, axis i = row 3 * (joint of s) + i, column s of (3 J, 4) @ (4, S)
+        rows = 3 * self._frame_of_shape[:, None] + np.arange(3)[None]
+        self._centre_flat = rows * n_s + np.arange(n_s)[:, None]  # (S, 3)
         self._data = self.model.createData()
         self.work_data = self.model.createData()
         # temporal coherence: lower bounds [m] on every pair's distance, kept valid by
         # subtracting how far each shape may have moved since the previous call
-        n = len(self.shapes.shapes)
-        self._env_lb = np.full((n, len(self.bodies)), -np.inf)
-        self._self_lb = np.full(len(self.shapes.self_pairs), -np.inf)
+        self._lb = np.full(len(self._pair_ga), -np.inf)
+        self._motion = np.zeros(n_s + n_b)  # per geometry [m]; bodies do not move
         self._prev: tuple[np.ndarray, np.ndarray] | None = None
         self.gjk_calls = 0
 
@@ -325,42 +341,44 @@ class CollisionChecker:
         return self.shapes.self_pairs_skipped
 
     def _mask(self, ignore_limbs: IgnoreLimbs) -> np.ndarray:
-        """Boolean (S, B): environment pairs left out (cached per distinct argument)."""
-        if not ignore_limbs:
-            return np.zeros((len(self.shapes.shapes), len(self.bodies)), dtype=bool)
-        if isinstance(ignore_limbs, Mapping):
-            items = tuple((lb, tuple(int(i) for i in idx)) for lb, idx in ignore_limbs.items())
-        else:
-            items = tuple((lb, tuple(range(len(self.bodies)))) for lb in ignore_limbs)
-        mask = self._mask_cache.get(items)
-        if mask is not None:
-            return mask
+        """Boolean (S, B): environment pairs left out."""
+        items = self._mask_items(ignore_limbs)
         mask = np.zeros((len(self.shapes.shapes), len(self.bodies)), dtype=bool)
         for limb, idx in items:
             self.robot.limb(limb)  # raises LimbNotFound
             mask[np.ix_(self.shapes.distal[limb], list(idx))] = True
-        mask.setflags(write=False)
-        if len(self._mask_cache) > 64:
-            self._mask_cache.clear()
-        self._mask_cache[items] = mask
         return mask
 
-    def _joint_frames(self, data) -> tuple[np.ndarray, np.ndarray]:
-        """Rotation (S, 3, 3) and bounding-sphere centre [m] (S, 3) of each shape's joint and
-        shape, world frame (``data.oMi`` read once, as a list: half the cost of indexing)."""
-        H = np.array([M.homogeneous for M in data.oMi.tolist()])[self.shapes.joints]
-        R = H[:, :3, :3]
-        c = np.einsum("sij,sj->si", R, self.shapes.centres) + H[:, :3, 3]
-        return R, c
+    def _mask_items(self, ignore_limbs: IgnoreLimbs) -> tuple:
+        if not ignore_limbs:
+            return ()
+        if isinstance(ignore_limbs, Mapping):
+            return tuple((lb, tuple(int(i) for i in idx)) for lb, idx in ignore_limbs.items())
+        return tuple((lb, tuple(range(len(self.bodies)))) for lb in ignore_limbs)
 
-    def _centre_distances(self, c: np.ndarray) -> np.ndarray:
-        """Distances [m] between the bounding centres of the shapes, then of the bodies,
-        (S + B, S + B), from one Gram matrix (``|x - y|^2 = |x|^2 + |y|^2 - 2 x.y``), lowered
-        by :data:`CENTRE_SLACK` to stay below the exact distances despite the rounding."""
-        x = np.concatenate([c, self._bpos]) if self.bodies else c
-        sq = np.einsum("ij,ij->i", x, x)
-        d2 = sq[:, None] + sq[None] - 2.0 * (x @ x.T)
-        return np.sqrt(np.maximum(d2, 0.0)) - CENTRE_SLACK
+    def _checked(self, ignore_limbs: IgnoreLimbs, self_collision: bool) -> np.ndarray:
+        """Boolean (N,) over the flat pairs: those checked (cached per distinct argument)."""
+        key = (self._mask_items(ignore_limbs), bool(self_collision))
+        out = self._mask_cache.get(key)
+        if out is not None:
+            return out
+        out = np.zeros(len(self._pair_ga), dtype=bool)
+        out[: self._n_env] = ~self._mask(ignore_limbs).ravel()
+        out[self._n_env :] = self_collision
+        out.setflags(write=False)
+        if len(self._mask_cache) > 64:
+            self._mask_cache.clear()
+        self._mask_cache[key] = out
+        return out
+
+    def _joint_frames(self, data) -> tuple[np.ndarray, np.ndarray]:
+        """Rotations (J, 3, 3) of the joints carrying shapes and bounding-sphere centres [m]
+        (S, 3) of the shapes, world frame (``data.oMi`` read once, as a list: half the cost of
+        indexing; the centres from one product of every joint with every centre)."""
+        oMi = data.oMi.tolist()
+        H = np.array([oMi[j].homogeneous for j in self._frame_joints])  # (J, 4, 4)
+        c = (H[:, :3].reshape(-1, 4) @ self._centres_h).take(self._centre_flat)
+        return H[:, :3, :3], c
 
     def _update_bounds(self, c: np.ndarray, R: np.ndarray) -> None:
         """Lower the distance bounds by the largest motion of each shape since the last call.
@@ -370,18 +388,19 @@ class CollisionChecker:
 
         Args:
             c: bounding-sphere centres [m], world, (S, 3).
-            R: rotations of the shapes' joints, world, (S, 3, 3).
+            R: rotations of the joints carrying shapes (:meth:`_joint_frames`), world,
+                (J, 3, 3).
         """
         if self._prev is not None:
             c0, R0 = self._prev
-            cos = (np.einsum("sij,sij->s", R0, R) - 1.0) / 2.0
-            angle = np.arccos(np.clip(cos, -1.0, 1.0))
+            cos = (np.einsum("jik,jik->j", R0, R) - 1.0) / 2.0
+            angle = np.arccos(np.clip(cos, -1.0, 1.0)).take(self._frame_of_shape)
             dc = c - c0
-            motion = np.sqrt(np.einsum("ij,ij->i", dc, dc)) + angle * self.shapes.radii + 1e-9
-            self._env_lb -= motion[:, None]
-            if len(self._self_lb):
-                pairs = self.shapes.self_pairs
-                self._self_lb -= motion[pairs[:, 0]] + motion[pairs[:, 1]]
+            motion = self._motion
+            n_s = len(c)
+            motion[:n_s] = np.sqrt(np.einsum("ij,ij->i", dc, dc))
+            motion[:n_s] += angle * self.shapes.radii + 1e-9
+            self._lb -= motion.take(self._pair_ga) + motion.take(self._pair_gb)
         self._prev = (c, R)
 
     def nearby(
@@ -407,53 +426,42 @@ class CollisionChecker:
         s = self.shapes
         R, c = self._joint_frames(data)
         self._update_bounds(c, R)
-        env_idx = np.zeros((0, 2), dtype=int)
-        self_idx = np.zeros(0, dtype=int)
-        dc = self._centre_distances(c)
-        n_s = len(s.shapes)
-        if self.bodies:
-            gap = dc[:n_s, n_s:] - self._env_radii
-            env_lb = np.maximum(self._env_lb, gap)
-            self._env_lb = env_lb
-            near = env_lb < activation
-            if ignore_limbs:
-                near &= ~self._mask(ignore_limbs)
-            env_idx = np.argwhere(near)
-        if self_collision and len(s.self_pairs):
-            gap = dc.ravel()[self._self_flat] - self._self_radii
-            self_lb = np.maximum(self._self_lb, gap)
-            self._self_lb = self_lb
-            self_idx = np.flatnonzero(self_lb < activation)
-        n_env = len(env_idx)
-        pair_a = np.concatenate([env_idx[:, 0], s.self_pairs[self_idx, 0]])
-        pair_b = np.concatenate([env_idx[:, 1], s.self_pairs[self_idx, 1]])
-        n_pairs = len(pair_a)
+        # bounding-sphere gaps: exact centre distances minus the radii, minus CENTRE_SLACK
+        # from one Gram matrix (|x - y|^2 = |x|^2 + |y|^2 - 2 x.y)
+        x = self._centres_world
+        x[: len(c)] = c
+        sq = np.einsum("ij,ij->i", x, x)
+        d2 = (sq[:, None] + sq[None]) - 2.0 * (x @ x.T)
+        gap = np.sqrt(np.maximum(d2.take(self._pair_flat), 0.0)) - self._pair_pad
+        lb = self._lb
+        np.maximum(lb, gap, out=lb)
+        idx = np.flatnonzero((lb < activation) & self._checked(ignore_limbs, self_collision))
+        n_pairs = len(idx)
+        ga, gb = self._pair_ga[idx], self._pair_gb[idx]
         if n_pairs:
             pin.updateGeometryPlacements(self.model, data, self._geom_model, self._geom_data)
-        # geometry index of the second shape: body k is geometry S + k
-        geom_b = np.where(np.arange(n_pairs) < n_env, pair_b + len(s.shapes), pair_b)
-        dist = np.empty(n_pairs)
-        kept, p1, p2, n = [], [], [], []
+        dist, kept, p1, p2, n = [], [], [], [], []
         geoms, oMg = self._geoms, self._geom_data.oMg.tolist()
         distance, req, res = coal.distance, self._req, self._res
-        for k, (ga, gb) in enumerate(zip(pair_a.tolist(), geom_b.tolist(), strict=True)):
+        for k, (i, j) in enumerate(zip(ga.tolist(), gb.tolist(), strict=True)):
             res.clear()
-            d = dist[k] = distance(geoms[ga], oMg[ga], geoms[gb], oMg[gb], req, res)
+            d = distance(geoms[i], oMg[i], geoms[j], oMg[j], req, res)
+            dist.append(d)
             if d < activation:
                 kept.append(k)
                 p1.append(res.getNearestPoint1())  # a copy
                 p2.append(res.getNearestPoint2())
                 n.append(res.normal.copy())  # a view into res, which is reused
         self.gjk_calls += n_pairs
-        if n_env:
-            self._env_lb[env_idx[:, 0], env_idx[:, 1]] = dist[:n_env]
-        if len(self_idx):
-            self._self_lb[self_idx] = dist[n_env:]
+        dist = np.array(dist, dtype=float)
+        lb[idx] = dist
         kept = np.array(kept, dtype=int)
+        is_self = idx[kept] >= self._n_env
+        b = gb[kept]
         return NearbyPairs(
-            pair_a[kept],
-            pair_b[kept],
-            kept >= n_env,
+            ga[kept],
+            np.where(is_self, b, b - len(s.shapes)),
+            is_self,
             dist[kept],
             np.array(p1).reshape(-1, 3),
             np.array(p2).reshape(-1, 3),

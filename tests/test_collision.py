@@ -270,3 +270,33 @@ def test_constraint_rows_equal_point_jacobians(talos):
             if is_self:
                 expect -= n @ checker._point_jacobian(d, b, p2, {})
             np.testing.assert_allclose(row, expect, rtol=0, atol=1e-12)
+
+
+def test_fast_pairs_with_ignored_limbs_and_no_self_pairs_equal_plain_calls(talos):
+    """With ignored limbs and without self pairs, pairs() keeps the order (environment
+    pairs shape-major, then self pairs) and the distances of plain coal.distance calls, the
+    ignored and self pairs left out; the bounds carried across the differently filtered
+    calls stay valid (no pair closer than the activation is missed)."""
+    m = talos.model
+    d = m.createData()
+    checker = CollisionChecker(talos, _bodies())
+    act = 0.1
+    ignore = {"right_hand": [0, 2], "left_foot": [1]}
+    distal = checker.shapes.distal
+    for seed in [s for s in range(8) for _ in range(2)]:
+        q = _perturbed(talos, seed, 0.6 if seed % 2 else 0.15)
+        pin.forwardKinematics(m, d, q)
+        ref = _reference_pairs(checker, d, act)
+        for limbs, with_self in ((ignore, True), ((), False), (ignore, False), ((), True)):
+            ours = [p[:4] for p in checker.pairs(d, limbs, act, with_self)]
+            expect = [
+                (a, b, s, dist)
+                for (a, b, s), (dist, *_) in ref.items()
+                if (with_self or not s)
+                and (s or not any(distal[lb][a] and b in idx for lb, idx in dict(limbs).items()))
+            ]
+            env = sorted(e for e in expect if not e[2])
+            assert [p for p in ours if not p[2]] == env, (seed, limbs, with_self)
+            assert sorted(p for p in ours if p[2]) == sorted(e for e in expect if e[2])
+            assert [p for p in ours if p[2]] == sorted(p for p in ours if p[2])
+            assert all(not p[2] for p in ours[: len(env)])
