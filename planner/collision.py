@@ -39,6 +39,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Mapping, Sequence
 from functools import cache
+from types import MappingProxyType
 from typing import NamedTuple
 from xml.etree import ElementTree as ET
 
@@ -304,6 +305,7 @@ class CollisionChecker:
         self._res = coal.DistanceResult()
         self._support = _support_columns(self.model)
         self._mask_cache: dict = {}
+        self._checked_last: tuple | None = None  # (read-only ignore mapping, flag, filter)
         # every pair as one flat list of geometry indices (body k is geometry S + k):
         # the environment pairs (shape-major, as np.argwhere over (S, B)), then the self pairs
         sp = self.shapes.self_pairs
@@ -357,18 +359,29 @@ class CollisionChecker:
         return tuple((lb, tuple(range(len(self.bodies)))) for lb in ignore_limbs)
 
     def _checked(self, ignore_limbs: IgnoreLimbs, self_collision: bool) -> np.ndarray:
-        """Boolean (N,) over the flat pairs: those checked (cached per distinct argument)."""
+        """Boolean (N,) over the flat pairs: those checked (cached per distinct argument; a
+        read-only mapping of tuples, as :func:`planner.ik.solve_ik` passes, by identity)."""
+        last = self._checked_last
+        if last is not None and last[0] is ignore_limbs and last[1] == self_collision:
+            return last[2]
         key = (self._mask_items(ignore_limbs), bool(self_collision))
         out = self._mask_cache.get(key)
-        if out is not None:
-            return out
+        if out is None:
+            out = self._checked_pairs(ignore_limbs, self_collision)
+            if len(self._mask_cache) > 64:
+                self._mask_cache.clear()
+            self._mask_cache[key] = out
+        if isinstance(ignore_limbs, MappingProxyType) and all(
+            isinstance(v, tuple) for v in ignore_limbs.values()
+        ):
+            self._checked_last = (ignore_limbs, self_collision, out)
+        return out
+
+    def _checked_pairs(self, ignore_limbs: IgnoreLimbs, self_collision: bool) -> np.ndarray:
         out = np.zeros(len(self._pair_ga), dtype=bool)
         out[: self._n_env] = ~self._mask(ignore_limbs).ravel()
         out[self._n_env :] = self_collision
         out.setflags(write=False)
-        if len(self._mask_cache) > 64:
-            self._mask_cache.clear()
-        self._mask_cache[key] = out
         return out
 
     def _joint_frames(self, data) -> tuple[np.ndarray, np.ndarray]:
@@ -403,6 +416,58 @@ class CollisionChecker:
             self._lb -= motion.take(self._pair_ga) + motion.take(self._pair_gb)
         self._prev = (c, R)
 
+    def _candidates(self, data, ignore_limbs, activation, self_collision) -> np.ndarray:
+        """Indices (ascending) of the flat pairs checked whose distance lower bound is below
+        ``activation`` [m], after updating the bounds to the configuration of ``data``."""
+        R, c = self._joint_frames(data)
+        self._update_bounds(c, R)
+        # bounding-sphere gaps: exact centre distances minus the radii, minus CENTRE_SLACK
+        # from one Gram matrix (|x - y|^2 = |x|^2 + |y|^2 - 2 x.y)
+        x = self._centres_world
+        x[: len(c)] = c
+        sq = np.einsum("ij,ij->i", x, x)
+        d2 = (sq[:, None] + sq[None]) - 2.0 * (x @ x.T)
+        gap = np.sqrt(np.maximum(d2.take(self._pair_flat), 0.0)) - self._pair_pad
+        lb = self._lb
+        np.maximum(lb, gap, out=lb)
+        return np.flatnonzero((lb < activation) & self._checked(ignore_limbs, self_collision))
+
+    def smallest_distance(
+        self,
+        data,
+        ignore_limbs: IgnoreLimbs = (),
+        activation: float = np.inf,
+        self_collision: bool = True,
+    ) -> float:
+        """The smallest distance [m] of :meth:`nearby`'s pairs (``inf`` when none is closer
+        than ``activation``), equal to ``nearby(...).dist.min()``, with fewer GJK calls: the
+        pairs are visited by increasing distance lower bound, and the search stops at the
+        first bound at or above the smallest distance found (no witness points)."""
+        idx = self._candidates(data, ignore_limbs, activation, self_collision)
+        if not len(idx):
+            return np.inf
+        lb = self._lb
+        order = idx[np.argsort(lb[idx], kind="stable")]
+        pin.updateGeometryPlacements(self.model, data, self._geom_model, self._geom_data)
+        geoms, oMg = self._geoms, self._geom_data.oMg.tolist()
+        distance, req, res = coal.distance, self._req, self._res
+        best = np.inf
+        for k, bound, i, j in zip(
+            order.tolist(),
+            lb[order].tolist(),
+            self._pair_ga[order].tolist(),
+            self._pair_gb[order].tolist(),
+            strict=True,
+        ):
+            if bound >= best:
+                break
+            res.clear()
+            d = distance(geoms[i], oMg[i], geoms[j], oMg[j], req, res)
+            self.gjk_calls += 1
+            lb[k] = d
+            best = min(best, d)
+        return best if best < activation else np.inf
+
     def nearby(
         self,
         data,
@@ -424,18 +489,8 @@ class CollisionChecker:
             [m] and unit normals from ``a`` to ``b``, world frame.
         """
         s = self.shapes
-        R, c = self._joint_frames(data)
-        self._update_bounds(c, R)
-        # bounding-sphere gaps: exact centre distances minus the radii, minus CENTRE_SLACK
-        # from one Gram matrix (|x - y|^2 = |x|^2 + |y|^2 - 2 x.y)
-        x = self._centres_world
-        x[: len(c)] = c
-        sq = np.einsum("ij,ij->i", x, x)
-        d2 = (sq[:, None] + sq[None]) - 2.0 * (x @ x.T)
-        gap = np.sqrt(np.maximum(d2.take(self._pair_flat), 0.0)) - self._pair_pad
+        idx = self._candidates(data, ignore_limbs, activation, self_collision)
         lb = self._lb
-        np.maximum(lb, gap, out=lb)
-        idx = np.flatnonzero((lb < activation) & self._checked(ignore_limbs, self_collision))
         n_pairs = len(idx)
         ga, gb = self._pair_ga[idx], self._pair_gb[idx]
         if n_pairs:

@@ -162,7 +162,8 @@ def _check_reach(robot, contacts, q, reach_margin, d):
 
 
 def _touched_bodies(checker, contacts, touch_distance):
-    """``{limb: indices of the bodies within touch_distance [m] of its contact region}``.
+    """``{limb: indices of the bodies within touch_distance [m] of its contact region}``, a
+    read-only mapping to tuples.
 
     The region is sampled at the contact point and at the ends of its CoP region (Eq. 3:
     ``+-l_x`` along contact x, ``+-l_y`` along y): a foot whose sole centre is set back
@@ -189,7 +190,8 @@ def _touched_bodies(checker, contacts, touch_distance):
             if float(np.min(b.signed_distance(pts)[0])) <= touch_distance
         ]
         if near:
-            out[c.limb] = near
+            out[c.limb] = tuple(near)
+    out = MappingProxyType(out)  # read-only: the checker caches its filter by identity
     if len(cache) > 256:
         cache.clear()
     cache[key] = out
@@ -206,25 +208,25 @@ class _Linearisation:
         self.rows = None
 
 
-def _linearisation(checker, d, q, activation, ignore, self_collision) -> _Linearisation:
-    """``checker.nearby`` at ``q`` (``d`` holds its kinematics), kept for reuse.
+def _linearisation(
+    checker, d, q, activation, ignore, self_collision, compute: bool = True
+) -> _Linearisation | None:
+    """``checker.nearby`` at ``q`` (``d`` holds its kinematics), kept for reuse (with
+    ``compute=False`` only a kept one, else ``None``).
 
     The last few are kept on the checker by (``q``, arguments): the optimizer starts several
     IKs from the same ``q`` (a line search), whose first linearisation is then reused
     (measured on the ladder balance: 32 of 102). The distances do not depend on the checker's
     history (:meth:`CollisionChecker.pairs`), so a reused result equals a recomputed one.
     """
-    key = (
-        q.tobytes(),
-        activation,
-        tuple((limb, tuple(idx)) for limb, idx in ignore.items()),
-        self_collision,
-    )
+    key = (q.tobytes(), activation, tuple(ignore.items()), self_collision)
     cache = checker.__dict__.setdefault("_rows_cache", OrderedDict())
     hit = cache.get(key)
     if hit is not None:
         cache.move_to_end(key)
         return hit
+    if not compute:
+        return None
     pairs = checker.nearby(d, ignore, activation, self_collision)
     for arr in pairs:
         arr.setflags(write=False)  # shared by the IKs that reuse it
@@ -449,15 +451,19 @@ def solve_ik(
             A[rows - n_grav :] = w_tau[:, None] * dg_dq[grav]
             b[rows - n_grav :] = -w_tau * g_q[grav]
             grav_res = float(np.linalg.norm(b[rows - n_grav :]))
-        if check_collisions:
-            lin = _linearisation(checker, d, q, activation, ignore, self_collision)
-            dist = lin.pairs.dist
-            clearance = float(dist.min()) if len(dist) else np.inf
         score = max(
             float(np.max(pos_err / position_tol, initial=0.0)),
             float(np.max(rot_err / rotation_tol, initial=0.0)),
             com_err / com_tol if has_com else 0.0,
         )
+        lin = None
+        if check_collisions and score <= 1.0:  # the clearance decides convergence
+            lin = _linearisation(checker, d, q, activation, ignore, self_collision, False)
+            if lin is None:  # no rows needed yet: the smallest distance only
+                clearance = checker.smallest_distance(d, ignore, activation, self_collision)
+            else:
+                dist = lin.pairs.dist
+                clearance = float(dist.min()) if len(dist) else np.inf
         hard_ok = score <= 1.0 and clearance >= -clearance_tol
         # with the gravity task, iterate on while it still progresses (gravity_tol per step)
         grav_done = not n_grav or grav_prev - grav_res < gravity_tol * grav_prev
@@ -492,6 +498,8 @@ def solve_ik(
         lb[6:] = np.maximum(lb[6:], lower - qa)
         ub[6:] = np.minimum(ub[6:], upper - qa)
         if check_collisions:
+            if lin is None:
+                lin = _linearisation(checker, d, q, activation, ignore, self_collision)
             G, h = _rows(checker, d, lin, margin, collision_gain, pinned)
             G = G[:, free]
         else:

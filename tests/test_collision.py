@@ -300,3 +300,29 @@ def test_fast_pairs_with_ignored_limbs_and_no_self_pairs_equal_plain_calls(talos
             assert sorted(p for p in ours if p[2]) == sorted(e for e in expect if e[2])
             assert [p for p in ours if p[2]] == sorted(p for p in ours if p[2])
             assert all(not p[2] for p in ours[: len(env)])
+
+
+def test_smallest_distance_equals_the_minimum_of_nearby(talos):
+    """smallest_distance() is nearby().dist.min() exactly (inf when no pair is closer than
+    the activation), with fewer GJK calls, whichever of the two ran before on the checker
+    (both share the distance bounds)."""
+    m = talos.model
+    d = m.createData()
+    fast, plain = CollisionChecker(talos, _bodies()), CollisionChecker(talos, _bodies())
+    ignore = {"right_hand": (0, 2)}
+    calls = [0, 0]
+    for seed in [s for s in range(10) for _ in range(2)]:
+        q = _perturbed(talos, seed, 0.6 if seed % 3 else 0.05)
+        pin.forwardKinematics(m, d, q)
+        for act in (0.1, 0.01, -0.02):
+            for with_self in (True, False):
+                n0 = fast.gjk_calls
+                got = fast.smallest_distance(d, ignore, act, with_self)
+                calls[0] += fast.gjk_calls - n0
+                n0 = plain.gjk_calls
+                dist = plain.nearby(d, ignore, act, with_self).dist
+                calls[1] += plain.gjk_calls - n0
+                assert got == (dist.min() if len(dist) else np.inf), (seed, act, with_self)
+                if seed % 2:  # the fast checker's bounds also moved by nearby
+                    fast.nearby(d, ignore, act, with_self)
+    assert calls[0] < 0.5 * calls[1], calls
