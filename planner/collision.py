@@ -304,6 +304,8 @@ class CollisionChecker:
         self._geoms = (*self.shapes.shapes, *self._bshapes)  # geometry index -> coal shape
         self._res = coal.DistanceResult()
         self._support = _support_columns(self.model)
+        self._shape_support = self._support[self.shapes.joints]  # (S, nv) bool
+        self._pinned_cache: dict = {}
         self._mask_cache: dict = {}
         self._checked_last: tuple | None = None  # (read-only ignore mapping, flag, filter)
         # every pair as one flat list of geometry indices (body k is geometry S + k):
@@ -604,20 +606,39 @@ class CollisionChecker:
         # n^T J_p = n^T Jv - (n x p)^T Jw.
         J = data.J
         Jv, Jw = J[:3], J[3:]
-        joints = self.shapes.joints
-        G = (f.n @ Jv - _cross(f.n, f.p1) @ Jw) * self._support[joints[a]]
-        if is_self.any():
+        support = self._shape_support
+        G = (f.n @ Jv - _cross(f.n, f.p1) @ Jw) * support[a]
+        n_self = int(np.count_nonzero(is_self))
+        if n_self:
             s = is_self
-            G[s] -= (f.n[s] @ Jv - _cross(f.n[s], f.p2[s]) @ Jw) * self._support[joints[b[s]]]
-        m = np.where(is_self, self_margin, margin)
-        pinned = np.zeros(len(self.shapes.shapes), dtype=bool)
-        for limb in hold_inside:
-            pinned |= self.shapes.distal[limb]
-        if pinned.any():
-            hold = pinned[a] | (is_self & pinned[np.where(is_self, b, 0)])
+            G[s] -= (f.n[s] @ Jv - _cross(f.n[s], f.p2[s]) @ Jw) * support[b[s]]
+        m = np.where(is_self, self_margin, margin) if n_self else np.full(len(a), margin)
+        pinned = self._pinned(hold_inside)
+        if pinned is not None:
+            hold = pinned[a]
+            if n_self:
+                hold |= is_self & pinned[np.where(is_self, b, 0)]
             m = np.where(hold, np.minimum(m, np.maximum(dist, 0.0)), m)
         h = gain * (dist - m)
         return G, h
+
+    def _pinned(self, hold_inside: Iterable[str]) -> np.ndarray | None:
+        """Boolean (S,): the distal shapes of the limbs ``hold_inside``, or ``None`` if none
+        (cached per distinct tuple of names)."""
+        key = tuple(hold_inside)
+        cache = self._pinned_cache
+        if key in cache:
+            return cache[key]
+        pinned = np.zeros(len(self.shapes.shapes), dtype=bool)
+        for limb in key:
+            pinned |= self.shapes.distal[limb]
+        out = pinned if pinned.any() else None
+        if out is not None:
+            out.setflags(write=False)
+        if len(cache) > 64:
+            cache.clear()
+        cache[key] = out
+        return out
 
     def min_clearance(
         self,

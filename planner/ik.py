@@ -115,7 +115,22 @@ def clear_linearisation_caches() -> None:
         checker.__dict__.pop("_rows_cache", None)
 
 
-def _check_inputs(robot, contacts, com_target, com_weights, solver):
+_VALID_CONTACTS: OrderedDict = OrderedDict()
+
+
+def _check_contacts(robot, contacts):
+    """Raise on a malformed contact tuple; a tuple already checked for ``robot`` (the same
+    objects, kept and compared with ``is``; ``ContactState`` is frozen, its arrays
+    read-only) is not checked again: the optimizer solves ~50 IKs on one stance."""
+    key = (id(robot), tuple(id(c) for c in contacts))
+    hit = _VALID_CONTACTS.get(key)
+    if (
+        hit is not None
+        and hit[0] is robot
+        and all(a is b for a, b in zip(hit[1], contacts, strict=True))
+    ):
+        _VALID_CONTACTS.move_to_end(key)
+        return
     limbs = []
     for i, c in enumerate(contacts):
         if not isinstance(c, ContactState):
@@ -127,6 +142,13 @@ def _check_inputs(robot, contacts, com_target, com_weights, solver):
         for name, arr in (("position", c.position), ("rotation", c.rotation)):
             if not np.all(np.isfinite(arr)):
                 raise InvalidInput(f"contacts[{i}].{name}", arr.tolist(), "must be finite")
+    _VALID_CONTACTS[key] = (robot, tuple(contacts))
+    while len(_VALID_CONTACTS) > 16:
+        _VALID_CONTACTS.popitem(last=False)
+
+
+def _check_inputs(robot, contacts, com_target, com_weights, solver):
+    _check_contacts(robot, contacts)
     w = np.asarray(com_weights, dtype=float)
     if w.shape != (3,) or not np.all(np.isfinite(w)) or np.any(w < 0):
         raise InvalidInput("com_weights", com_weights, "expected 3 finite non-negative weights")
