@@ -317,11 +317,24 @@ class CollisionChecker:
         self._pair_gb = np.concatenate([env_b + n_s, sp[:, 1]]).astype(int)
         self._n_env = n_s * n_b
         radii = np.concatenate([self.shapes.radii, self._brad])  # per geometry [m]
-        # pair gap = centre distance - _pair_pad [m]; centre distances from a Gram matrix
-        self._pair_pad = radii[self._pair_ga] + radii[self._pair_gb] + CENTRE_SLACK  # (N,)
-        self._pair_flat = self._pair_ga * (n_s + n_b) + self._pair_gb  # into (S+B, S+B)
-        self._centres_world = np.zeros((n_s + n_b, 3))  # scratch; the bodies' rows fixed
-        self._centres_world[n_s:] = self._bpos
+        # self pair gap = centre distance - _self_pad [m], centre distances from a Gram matrix
+        self._self_pad = radii[sp[:, 0]] + radii[sp[:, 1]] + CENTRE_SLACK  # (P,)
+        self._self_flat = sp[:, 0] * n_s + sp[:, 1]  # into (S, S)
+        # environment pair gap = signed distance of the shape's bounding centre to the body
+        # (exact for a box or a cylinder; 1-Lipschitz, so minus the radius it stays below the
+        # distance of every point of the shape) - radius - CENTRE_SLACK: far tighter than the
+        # bodies' bounding spheres (a 4 m ground box, 1.3 m rails)
+        self._body_rot = np.array([b.rotation for b in self.bodies], dtype=float).reshape(-1, 3, 3)
+        self._body_cyl = np.array([isinstance(b, Cylinder) for b in self.bodies], dtype=bool)
+        self._body_half = np.array(
+            [
+                [b.radius, 0.0, b.length / 2] if isinstance(b, Cylinder) else np.asarray(b.size) / 2
+                for b in self.bodies
+            ],
+            dtype=float,
+        ).reshape(-1, 3)
+        self._env_pad = self.shapes.radii[:, None] + CENTRE_SLACK  # (S, 1)
+        self._gap = np.empty(len(self._pair_ga))  # scratch, flat pairs
         # joints carrying shapes, and each shape's bounding centre, homogeneous, (4, S)
         self._frame_joints, self._frame_of_shape = np.unique(
             self.shapes.joints, return_inverse=True
@@ -418,18 +431,50 @@ class CollisionChecker:
             self._lb -= motion.take(self._pair_ga) + motion.take(self._pair_gb)
         self._prev = (c, R)
 
+    def bounds(self) -> tuple:
+        """A copy of the distance lower bounds and of the shape poses they hold at (the
+        configuration of the last call), for :meth:`restore_bounds`."""
+        return self._lb.copy(), self._prev
+
+    def restore_bounds(self, bounds: tuple) -> None:
+        """Go back to the bounds of :meth:`bounds`: still valid, and the next call measures
+        the shapes' motion from their configuration. The IK does so when it restarts from a
+        configuration searched before (a line search), which is nearer to its next iterate
+        than the last configuration searched (another trial's end)."""
+        lb, prev = bounds
+        np.copyto(self._lb, lb)
+        self._prev = prev
+
+    def _centre_body_distances(self, c: np.ndarray) -> np.ndarray:
+        """Signed distances [m] (S, B) of the points ``c`` [m] (S, 3), world, to the bodies
+        (positive outside), as :meth:`planner.geometry.Box.signed_distance` and
+        :meth:`planner.geometry.Cylinder.signed_distance` compute them."""
+        local = np.einsum("sj,bjk->sbk", c, self._body_rot) - np.einsum(
+            "bj,bjk->bk", self._bpos, self._body_rot
+        )
+        q = np.abs(local) - self._body_half
+        if self._body_cyl.any():  # (radial, -inf, axial) excess for the cylinders
+            cyl = self._body_cyl
+            rho = np.sqrt(local[:, cyl, 0] ** 2 + local[:, cyl, 1] ** 2)
+            q[:, cyl, 0] = rho - self._body_half[cyl, 0]
+            q[:, cyl, 1] = -np.inf
+        outside = np.maximum(q, 0.0)
+        return np.sqrt(np.einsum("sbk,sbk->sb", outside, outside)) + np.minimum(q.max(axis=2), 0.0)
+
     def _candidates(self, data, ignore_limbs, activation, self_collision) -> np.ndarray:
         """Indices (ascending) of the flat pairs checked whose distance lower bound is below
         ``activation`` [m], after updating the bounds to the configuration of ``data``."""
         R, c = self._joint_frames(data)
         self._update_bounds(c, R)
-        # bounding-sphere gaps: exact centre distances minus the radii, minus CENTRE_SLACK
-        # from one Gram matrix (|x - y|^2 = |x|^2 + |y|^2 - 2 x.y)
-        x = self._centres_world
-        x[: len(c)] = c
-        sq = np.einsum("ij,ij->i", x, x)
-        d2 = (sq[:, None] + sq[None]) - 2.0 * (x @ x.T)
-        gap = np.sqrt(np.maximum(d2.take(self._pair_flat), 0.0)) - self._pair_pad
+        gap, n_env = self._gap, self._n_env
+        if n_env:
+            gap[:n_env] = (self._centre_body_distances(c) - self._env_pad).ravel()
+        if len(gap) > n_env:
+            # bounding-sphere gaps: centre distances from one Gram matrix
+            # (|x - y|^2 = |x|^2 + |y|^2 - 2 x.y) minus the radii and CENTRE_SLACK
+            sq = np.einsum("ij,ij->i", c, c)
+            d2 = (sq[:, None] + sq[None]) - 2.0 * (c @ c.T)
+            gap[n_env:] = np.sqrt(np.maximum(d2.take(self._self_flat), 0.0)) - self._self_pad
         lb = self._lb
         np.maximum(lb, gap, out=lb)
         return np.flatnonzero((lb < activation) & self._checked(ignore_limbs, self_collision))

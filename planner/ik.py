@@ -31,6 +31,7 @@ import math
 from collections import OrderedDict
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import lru_cache
 from types import MappingProxyType
 
 import numpy as np
@@ -171,7 +172,8 @@ def _check_reach(robot, contacts, q, reach_margin, d):
     for c in contacts:
         limb = robot.limb(c.limb)
         root = d.oMi[m.getJointId(limb.own_joints[0])].translation
-        dist = float(np.linalg.norm(c.position - root))
+        dp = c.position - root
+        dist = math.sqrt(dp @ dp)
         margin = 0.1 * limb.length if reach_margin is None else reach_margin
         if dist > limb.length + margin:
             raise UnreachableContact(
@@ -221,12 +223,14 @@ def _touched_bodies(checker, contacts, touch_distance):
 
 
 class _Linearisation:
-    """The collision pairs of one IK configuration and, once asked for, their rows."""
+    """The collision pairs of one IK configuration, the checker's distance bounds right
+    after their search and, once asked for, their rows."""
 
-    __slots__ = ("pairs", "rows")
+    __slots__ = ("bounds", "pairs", "rows")
 
-    def __init__(self, pairs):
+    def __init__(self, pairs, bounds):
         self.pairs = pairs
+        self.bounds = bounds
         self.rows = None
 
 
@@ -246,13 +250,14 @@ def _linearisation(
     hit = cache.get(key)
     if hit is not None:
         cache.move_to_end(key)
+        checker.restore_bounds(hit.bounds)  # tighter at the next iterate than the last ones
         return hit
     if not compute:
         return None
     pairs = checker.nearby(d, ignore, activation, self_collision)
     for arr in pairs:
         arr.setflags(write=False)  # shared by the IKs that reuse it
-    out = cache[key] = _Linearisation(pairs)
+    out = cache[key] = _Linearisation(pairs, checker.bounds())
     while len(cache) > 8:
         cache.popitem(last=False)
     return out
@@ -267,6 +272,38 @@ def _rows(checker, d, lin: _Linearisation, margin, gain, pinned):
         h.setflags(write=False)
         lin.rows = (key, G, h)
     return lin.rows[1], lin.rows[2]
+
+
+@lru_cache(maxsize=32)
+def _layout(robot, sizes, task_weights, regularisation):
+    """What :func:`solve_ik` builds from its arguments alone, read-only (kept for the last
+    few): the free velocity indices (the free-flyer, then the unlocked actuated joints), the
+    position limits of the free actuated joints (nq indices ``free[6:] + 1``), the
+    regularisation diagonal and the weight of every task row.
+
+    Args:
+        sizes: contacts, soft targets, task rows, gravity rows.
+        task_weights: position, rotation, soft, CoM and gravity weights.
+        regularisation: damping and posture weight.
+    """
+    nc, n_soft, rows, n_grav = sizes
+    position_weight, rotation_weight, soft_weight, com_weight, gravity_weight = task_weights
+    damping, posture_weight = regularisation
+    m = robot.model
+    free = np.concatenate([np.arange(6), 6 + np.flatnonzero(~robot.locked)])
+    fa = free[6:]
+    lower, upper = m.lowerPositionLimit[fa + 1], m.upperPositionLimit[fa + 1]
+    per_frame = np.r_[[position_weight] * 3, [rotation_weight] * 3]
+    weights = np.concatenate([np.tile(per_frame, nc), np.tile(soft_weight * per_frame, n_soft)])
+    reg = np.full(len(free), damping)
+    reg[6:] += posture_weight
+    w_rows = np.concatenate(
+        [weights, [com_weight] * (rows - len(weights) - n_grav), [gravity_weight] * n_grav]
+    )
+    out = (free, lower, upper, reg, w_rows)
+    for arr in out:
+        arr.setflags(write=False)
+    return out
 
 
 def _solve_step(P, g, G, h, lb, ub, solver):
@@ -414,31 +451,26 @@ def solve_ik(
     pinned = tuple(c.limb for c in contacts) if hold_inside_margin else ()
     check_collisions = bool(checker.bodies) or self_collision
     nv = m.nv
-    free = np.concatenate([np.arange(6), 6 + np.flatnonzero(~robot.locked)])
-    fa = free[6:]  # free actuated velocity indices
-    lower, upper = m.lowerPositionLimit[fa + 1], m.upperPositionLimit[fa + 1]
     nc = len(contacts)
     targets = [pin.SE3(c.rotation, c.position) for c in (*contacts, *soft_targets)]
     fids = [robot.limb(c.limb).frame_id for c in (*contacts, *soft_targets)]
-    per_frame = np.r_[[position_weight] * 3, [rotation_weight] * 3]
-    weights = np.concatenate(
-        [np.tile(per_frame, nc), np.tile(soft_weight * per_frame, len(soft_targets))]
-    )
-    has_com = target is not None and np.any(w_com > 0)
+    has_com = target is not None and bool(np.any(w_com > 0))
     grav = np.asarray(gravity_joints, dtype=int)  # velocity indices
     n_grav = len(grav)
     w_tau = 1.0 / np.asarray(robot.tau_max)[grav - 6] if n_grav else np.zeros(0)
     d_grav = m.createData() if n_grav else None  # keeps d's Jacobians untouched
     rows = 6 * len(targets) + (3 if has_com else 0) + n_grav
+    free, lower, upper, reg, w_rows = _layout(
+        robot,
+        (nc, len(soft_targets), rows, n_grav),
+        (position_weight, rotation_weight, soft_weight, com_weight, gravity_weight),
+        (damping, posture_weight),
+    )
+    fa = free[6:]  # free actuated velocity indices
     A = np.zeros((rows, nv))
     b = np.zeros(rows)
-    reg = np.full(len(free), damping)
-    reg[6:] += posture_weight
     q_ref = robot.q_reference
     lb, ub = np.empty(len(free)), np.empty(len(free))
-    w_rows = np.concatenate(
-        [weights, [com_weight] * (rows - len(weights) - n_grav), [gravity_weight] * n_grav]
-    )
 
     best, since_best, message = np.inf, 0, ""
     grav_prev = grav_res = np.inf

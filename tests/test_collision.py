@@ -326,3 +326,27 @@ def test_smallest_distance_equals_the_minimum_of_nearby(talos):
                 if seed % 2:  # the fast checker's bounds also moved by nearby
                     fast.nearby(d, ignore, act, with_self)
     assert calls[0] < 0.5 * calls[1], calls
+
+
+def test_centre_body_distances_bound_the_exact_environment_distances(talos):
+    """The environment lower bound (signed distance of a shape's bounding centre to the body,
+    minus the shape's radius) equals the bodies' own signed_distance at the centres and never
+    exceeds the exact coal distance, penetrations included."""
+    m = talos.model
+    d = m.createData()
+    bodies = (*_bodies(), Box([4.0, 4.0, 0.1], [0.0, 0.0, -0.05], name="ground"))
+    checker = CollisionChecker(talos, bodies)
+    s = checker.shapes
+    worst = -np.inf
+    for seed in range(10):
+        q = _perturbed(talos, seed, 0.6 if seed % 2 else 0.15)
+        pin.forwardKinematics(m, d, q)
+        _, c = checker._joint_frames(d)
+        sd = checker._centre_body_distances(c)
+        for k, b in enumerate(bodies):
+            np.testing.assert_allclose(sd[:, k], b.signed_distance(c)[0], rtol=0, atol=1e-12)
+        ref = _reference_pairs(checker, d, np.inf)
+        for (a, k, is_self), (dist, *_) in ref.items():
+            if not is_self:
+                worst = max(worst, sd[a, k] - s.radii[a] - dist)
+    assert worst <= 0.0, worst
