@@ -62,6 +62,11 @@ rounding error (~1e-7 m at worst for centres a few metres from the origin) it ex
 sphere gaps stay lower bounds of the exact distances."""
 
 
+SMALLEST_WITHOUT_GAPS = 100
+""":meth:`CollisionChecker.smallest_distance` computes the gaps only when more pair bounds than
+this are below the activation distance (a cold start; ~30 after a pair search)."""
+
+
 class MinClearance(NamedTuple):
     """Smallest distance of a configuration.
 
@@ -333,6 +338,10 @@ class CollisionChecker:
             ],
             dtype=float,
         ).reshape(-1, 3)
+        # body frame coordinates of a world point p: p @ _body_axes - _body_offset, columns
+        # (x of every body, then y, then z)
+        self._body_axes = self._body_rot.transpose(1, 2, 0).reshape(3, -1)
+        self._body_offset = np.einsum("bj,bjk->kb", self._bpos, self._body_rot).ravel()
         self._env_pad = self.shapes.radii[:, None] + CENTRE_SLACK  # (S, 1)
         self._gap = np.empty(len(self._pair_ga))  # scratch, flat pairs
         # joints carrying shapes, and each shape's bounding centre, homogeneous, (4, S)
@@ -448,24 +457,34 @@ class CollisionChecker:
     def _centre_body_distances(self, c: np.ndarray) -> np.ndarray:
         """Signed distances [m] (S, B) of the points ``c`` [m] (S, 3), world, to the bodies
         (positive outside), as :meth:`planner.geometry.Box.signed_distance` and
-        :meth:`planner.geometry.Cylinder.signed_distance` compute them."""
-        local = np.einsum("sj,bjk->sbk", c, self._body_rot) - np.einsum(
-            "bj,bjk->bk", self._bpos, self._body_rot
-        )
-        q = np.abs(local) - self._body_half
+        :meth:`planner.geometry.Cylinder.signed_distance` compute them (component by
+        component: numpy's reductions over an axis of 3 cost more than the rest)."""
+        n_b = len(self.bodies)
+        local = c @ self._body_axes - self._body_offset  # (S, 3 B): x of every body, y, z
+        x, y, z = local[:, :n_b], local[:, n_b : 2 * n_b], local[:, 2 * n_b :]
+        hx, hy, hz = self._body_half.T
+        qx, qy, qz = np.abs(x) - hx, np.abs(y) - hy, np.abs(z) - hz
         if self._body_cyl.any():  # (radial, -inf, axial) excess for the cylinders
             cyl = self._body_cyl
-            rho = np.sqrt(local[:, cyl, 0] ** 2 + local[:, cyl, 1] ** 2)
-            q[:, cyl, 0] = rho - self._body_half[cyl, 0]
-            q[:, cyl, 1] = -np.inf
-        outside = np.maximum(q, 0.0)
-        return np.sqrt(np.einsum("sbk,sbk->sb", outside, outside)) + np.minimum(q.max(axis=2), 0.0)
+            qx = np.where(cyl, np.sqrt(x * x + y * y) - hx, qx)
+            qy = np.where(cyl, -np.inf, qy)
+        ox, oy, oz = np.maximum(qx, 0.0), np.maximum(qy, 0.0), np.maximum(qz, 0.0)
+        inside = np.minimum(np.maximum(np.maximum(qx, qy), qz), 0.0)
+        return np.sqrt(ox * ox + oy * oy + oz * oz) + inside
 
-    def _candidates(self, data, ignore_limbs, activation, self_collision) -> np.ndarray:
+    def _candidates(
+        self, data, ignore_limbs, activation, self_collision, gaps: bool = True
+    ) -> np.ndarray:
         """Indices (ascending) of the flat pairs checked whose distance lower bound is below
-        ``activation`` [m], after updating the bounds to the configuration of ``data``."""
+        ``activation`` [m], after updating the bounds to the configuration of ``data`` (by
+        the shapes' motion, then, with ``gaps``, by the bounding-sphere and centre-to-body
+        gaps at this configuration)."""
         R, c = self._joint_frames(data)
         self._update_bounds(c, R)
+        checked = self._checked(ignore_limbs, self_collision)
+        lb = self._lb
+        if not gaps:
+            return np.flatnonzero((lb < activation) & checked)
         gap, n_env = self._gap, self._n_env
         if n_env:
             gap[:n_env] = (self._centre_body_distances(c) - self._env_pad).ravel()
@@ -475,9 +494,8 @@ class CollisionChecker:
             sq = np.einsum("ij,ij->i", c, c)
             d2 = (sq[:, None] + sq[None]) - 2.0 * (c @ c.T)
             gap[n_env:] = np.sqrt(np.maximum(d2.take(self._self_flat), 0.0)) - self._self_pad
-        lb = self._lb
         np.maximum(lb, gap, out=lb)
-        return np.flatnonzero((lb < activation) & self._checked(ignore_limbs, self_collision))
+        return np.flatnonzero((lb < activation) & checked)
 
     def smallest_distance(
         self,
@@ -489,8 +507,13 @@ class CollisionChecker:
         """The smallest distance [m] of :meth:`nearby`'s pairs (``inf`` when none is closer
         than ``activation``), equal to ``nearby(...).dist.min()``, with fewer GJK calls: the
         pairs are visited by increasing distance lower bound, and the search stops at the
-        first bound at or above the smallest distance found (no witness points)."""
-        idx = self._candidates(data, ignore_limbs, activation, self_collision)
+        first bound at or above the smallest distance found (no witness points). The gaps
+        are left out while few bounds are below ``activation`` (after a pair search, the
+        pairs below it have exact bounds and the search stops long before the others)."""
+        idx = self._candidates(data, ignore_limbs, activation, self_collision, gaps=False)
+        if len(idx) > SMALLEST_WITHOUT_GAPS:
+            self._prev = None  # the motion is already subtracted; now the gaps
+            idx = self._candidates(data, ignore_limbs, activation, self_collision)
         if not len(idx):
             return np.inf
         lb = self._lb
