@@ -62,11 +62,15 @@ def _median_ms(fn) -> tuple[float, object]:
 def _linearisation_us(robot, contacts, com, bodies) -> tuple[float, float, float]:
     """Median times [us] of the collision-pair searches (``CollisionChecker.nearby``) and of
     the constraint rows (``constraint_rows``) of one cold solve, and the mean GJK calls."""
-    nearby, rows, gjk = linearisation_times(
+    t = linearisation_times(
         collision_checker(robot, bodies),
         lambda: solve_ik(robot, contacts, com, robot.q_reference, bodies),
     )
-    return 1e6 * statistics.median(nearby), 1e6 * statistics.median(rows), statistics.mean(gjk)
+    return (
+        1e6 * statistics.median(t.nearby),
+        1e6 * statistics.median(t.constraint_rows),
+        statistics.mean(t.gjk),
+    )
 
 
 def main() -> None:

@@ -41,15 +41,15 @@ def median_time(fn, repeat: int) -> float:
     return statistics.median(times)
 
 
-def linearisation_cost(robot, contacts, q0, c0, bodies) -> tuple[float, float, list[int]]:
-    """Median wall times [s] of ``CollisionChecker.nearby`` (bounds, GJK calls, witness
-    points) and of ``CollisionChecker.constraint_rows`` over the calls of one balance
-    optimisation, and the GJK calls of each ``nearby``."""
-    nearby, rows, gjk = linearisation_times(
+def linearisation_cost(robot, contacts, q0, c0, bodies):
+    """Wall times [s] and GJK calls of ``CollisionChecker.nearby`` (bounds, GJK calls,
+    witness points), ``constraint_rows`` and ``smallest_distance`` (the IK's convergence
+    check) over the calls of one balance optimisation
+    (:class:`_linearisation.LinearisationTimes`)."""
+    return linearisation_times(
         collision_checker(robot, bodies),
         lambda: optimize_robot_state(robot, contacts, q0, bodies, com_init=c0),
     )
-    return statistics.median(nearby), statistics.median(rows), gjk
 
 
 def wrench_qp_parts(robot, q, contacts, result) -> list[tuple[str, float, str]]:
@@ -119,15 +119,30 @@ def main(argv=None) -> None:
     )
     rows.append(("  of which IK", statistics.median(r.time_ik for r in runs), ""))
     rows.append(("  of which wrench QP", statistics.median(r.time_qp for r in runs), ""))
-    t_pairs, t_rows, gjk = linearisation_cost(robot, contacts, q0, c0, scene.bodies)
+    lin = linearisation_cost(robot, contacts, q0, c0, scene.bodies)
     rows.append(
         (
             "  one collision-pair search (bounds + GJK + witness points)",
-            t_pairs,
-            f"{len(gjk)} in one balance, {statistics.mean(gjk):.0f} GJK calls each",
+            statistics.median(lin.nearby),
+            f"{len(lin.gjk)} in one balance, {statistics.mean(lin.gjk):.0f} GJK calls each",
         )
     )
-    rows.append(("  one set of constraint rows (G, h) from the pairs", t_rows, ""))
+    rows.append(
+        (
+            "  one set of constraint rows (G, h) from the pairs",
+            statistics.median(lin.constraint_rows),
+            "",
+        )
+    )
+    if lin.smallest:
+        rows.append(
+            (
+                "  one convergence check (smallest distance only)",
+                statistics.median(lin.smallest),
+                f"{len(lin.smallest)} in one balance, "
+                f"{statistics.mean(lin.smallest_gjk):.1f} GJK calls each",
+            )
+        )
     cfg20 = OptimizerConfig(max_iterations=20)
     t20 = median_time(
         lambda: optimize_robot_state(robot, contacts, q0, scene.bodies, com_init=c0, config=cfg20),

@@ -312,8 +312,12 @@ def _solve_step(P, g, G, h, lb, ub, solver):
     Returns:
         dq (n,), and which method produced it ("qp", "qp-relaxed" or "dls").
     """
-    for tag, hh in (("qp", h), ("qp-relaxed", np.maximum(h, 0.0))):
-        if tag == "qp-relaxed" and not np.any(h < 0):
+    for tag in ("qp", "qp-relaxed"):
+        if tag == "qp":
+            hh = h
+        elif np.any(h < 0):
+            hh = np.maximum(h, 0.0)
+        else:
             break
         try:
             if solver == "daqp":
@@ -333,7 +337,7 @@ def _solve_step(P, g, G, h, lb, ub, solver):
         if x is None or not np.all(np.isfinite(x)):
             continue
         tol = 1e-6
-        if np.any(x < lb - tol) or np.any(x > ub + tol):
+        if ((x < lb - tol) | (x > ub + tol)).any():
             continue
         if len(hh) and np.any(G @ x > hh + tol * (1 + np.abs(hh))):
             continue
