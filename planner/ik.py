@@ -33,6 +33,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import lru_cache
 from types import MappingProxyType
+from typing import NamedTuple
 
 import numpy as np
 import pinocchio as pin
@@ -114,6 +115,7 @@ def clear_linearisation_caches() -> None:
     that repeating one solve measures the work, not the cache)."""
     for checker in _CHECKERS.values():
         checker.__dict__.pop("_rows_cache", None)
+        checker.__dict__.pop("_task_cache", None)
 
 
 _VALID_CONTACTS: OrderedDict = OrderedDict()
@@ -261,6 +263,45 @@ def _linearisation(
     while len(cache) > 8:
         cache.popitem(last=False)
     return out
+
+
+class _Tasks(NamedTuple):
+    """The task rows of one IK configuration: ``A`` (contacts, soft targets, CoM; the CoM
+    rows weighted by axis), the contact errors ``b``, the errors' norms and the CoM [m]."""
+
+    targets: tuple
+    A: np.ndarray
+    b: np.ndarray
+    pos_err: np.ndarray
+    rot_err: np.ndarray
+    com: np.ndarray
+
+
+def _kept_tasks(checker, q, key, targets) -> _Tasks | None:
+    """The :class:`_Tasks` kept for ``q`` and ``key`` (the targets' identities, checked with
+    ``is``; ``ContactState`` is frozen), or ``None``."""
+    hit = checker.__dict__.get("_task_cache", {}).get((q.tobytes(), key))
+    if hit is None or not all(a is b for a, b in zip(hit.targets, targets, strict=True)):
+        return None
+    return hit
+
+
+def _keep_tasks(checker, q, key, targets, A, n_task, b, pos_err, rot_err, com) -> None:
+    """Keep the task rows of the first iteration at ``q``: the optimizer starts several IKs
+    from one configuration (its line search), whose first rows are then copied, not
+    recomputed (the same values: they depend on ``q`` and the targets only)."""
+    cache = checker.__dict__.setdefault("_task_cache", OrderedDict())
+    out = _Tasks(
+        targets,
+        A[:n_task].copy(),
+        b[: 6 * len(targets)].copy(),
+        pos_err.copy(),
+        rot_err.copy(),
+        None if com is None else np.array(com),
+    )
+    cache[(q.tobytes(), key)] = out
+    while len(cache) > 8:
+        cache.popitem(last=False)
 
 
 def _rows(checker, d, lin: _Linearisation, margin, gain, pinned):
@@ -483,26 +524,42 @@ def solve_ik(
     com_err, clearance, it = 0.0, np.inf, 0
     converged = False
     methods = set()
+    n_task = 6 * len(targets) + (3 if has_com else 0)  # rows cached with the tasks
+    task_key, com = None, None
+    if not n_grav:
+        all_targets = (*contacts, *soft_targets)
+        task_key = (tuple(id(c) for c in all_targets), w_com.tobytes(), has_com)
     for it in range(max_iterations + 1):
-        pin.computeJointJacobians(m, d, q)
-        for k, (fid, oMt) in enumerate(zip(fids, targets, strict=True)):
-            oMf = pin.updateFramePlacement(m, d, fid)
-            fMt = oMf.actInv(oMt)
-            e = pin.log6(fMt).vector
-            if k < nc:
-                dp = oMt.translation - oMf.translation
-                pos_err[k] = math.sqrt(dp @ dp)  # = np.linalg.norm, without its overhead
-                rot_err[k] = math.sqrt(e[3:] @ e[3:])
-            J = pin.getFrameJacobian(m, d, fid, pin.LOCAL)
-            A[6 * k : 6 * k + 6] = pin.Jlog6(fMt.inverse()) @ J
-            b[6 * k : 6 * k + 6] = e
+        tasks = _kept_tasks(checker, q, task_key, all_targets) if it == 0 and task_key else None
+        jacobians_at_q = tasks is None
+        if tasks is not None:  # a restart from a configuration seen before (line search)
+            A[:n_task], b[: 6 * len(targets)] = tasks.A, tasks.b
+            pos_err[:], rot_err[:] = tasks.pos_err, tasks.rot_err
+            com = tasks.com
+        else:
+            pin.computeJointJacobians(m, d, q)
+            for k, (fid, oMt) in enumerate(zip(fids, targets, strict=True)):
+                oMf = pin.updateFramePlacement(m, d, fid)
+                fMt = oMf.actInv(oMt)
+                e = pin.log6(fMt).vector
+                if k < nc:
+                    dp = oMt.translation - oMf.translation
+                    pos_err[k] = math.sqrt(dp @ dp)  # = np.linalg.norm, without its overhead
+                    rot_err[k] = math.sqrt(e[3:] @ e[3:])
+                J = pin.getFrameJacobian(m, d, fid, pin.LOCAL)
+                A[6 * k : 6 * k + 6] = pin.Jlog6(fMt.inverse()) @ J
+                b[6 * k : 6 * k + 6] = e
+            if has_com:
+                com = d.com[0]
+                A[6 * len(targets) : n_task] = w_com[:, None] * pin.jacobianCenterOfMass(
+                    m, d, False
+                )
+            if it == 0 and task_key:
+                _keep_tasks(checker, q, task_key, all_targets, A, n_task, b, pos_err, rot_err, com)
         if has_com:
-            Jc = pin.jacobianCenterOfMass(m, d, False)
-            ec = w_com * (target - d.com[0])
+            ec = w_com * (target - com)
             com_err = math.sqrt(ec @ ec)
-            r_com = 6 * len(targets)
-            A[r_com : r_com + 3] = w_com[:, None] * Jc
-            b[r_com : r_com + 3] = ec
+            b[6 * len(targets) : n_task] = ec
         if n_grav:  # normalised gravity torques of the given joints, toward zero
             dg_dq = pin.computeGeneralizedGravityDerivatives(m, d_grav, q)
             g_q = pin.computeGeneralizedGravity(m, d_grav, q)
@@ -518,6 +575,9 @@ def solve_ik(
         if check_collisions and score <= 1.0:  # the clearance decides convergence
             lin = _linearisation(checker, d, q, activation, ignore, self_collision, False)
             if lin is None:  # no rows needed yet: the smallest distance only
+                if not jacobians_at_q:
+                    pin.computeJointJacobians(m, d, q)
+                    jacobians_at_q = True
                 clearance = checker.smallest_distance(d, ignore, activation, self_collision)
             else:
                 dist = lin.pairs.dist
@@ -556,6 +616,11 @@ def solve_ik(
         lb[6:] = np.maximum(lb[6:], lower - qa)
         ub[6:] = np.minimum(ub[6:], upper - qa)
         if check_collisions:
+            if not jacobians_at_q and (
+                lin is None or lin.rows is None or lin.rows[0] != (margin, collision_gain, pinned)
+            ):
+                pin.computeJointJacobians(m, d, q)  # the search and the rows read them
+                jacobians_at_q = True
             if lin is None:
                 lin = _linearisation(checker, d, q, activation, ignore, self_collision)
             G, h = _rows(checker, d, lin, margin, collision_gain, pinned)

@@ -225,3 +225,27 @@ def test_direct_daqp_call_equals_qpsolvers():
     P, g, lb, ub = np.eye(n), np.zeros(n), -0.2 * np.ones(n), 0.2 * np.ones(n)
     assert qpsolvers.solve_qp(P, g, G, h, lb=lb, ub=ub, solver="daqp") is None
     assert _daqp(P, g, G, h, lb, ub) is None
+
+
+def test_restarts_from_a_configuration_seen_before_equal_cold_solves():
+    """IKs restarted from one configuration (the optimizer's line search), which reuse its
+    first collision search and task rows and go back to its distance bounds, return the
+    same configurations, bit for bit, as the same solves with every cache cleared."""
+    from planner.cli import balance_problem
+    from planner.ik import clear_linearisation_caches
+
+    scene, robot, contacts, q0, c0 = balance_problem()
+    start = solve_ik(robot, contacts, c0, q0, scene.bodies)
+    assert start.converged
+    targets = [_com(robot, start.q) + d for d in ([0.013, 0, 0], [0, 0.01, 0])]
+    cached, plain = [], []
+    for t in targets * 2:
+        cached.append(solve_ik(robot, contacts, t, start.q, scene.bodies))
+    for t in targets * 2:
+        clear_linearisation_caches()
+        plain.append(solve_ik(robot, contacts, t, start.q, scene.bodies))
+    for a, b in zip(cached, plain, strict=True):
+        assert a.converged and b.converged
+        assert a.iterations == b.iterations and a.iterations >= 1
+        assert np.array_equal(a.q, b.q)
+        assert a.min_clearance == b.min_clearance
