@@ -3,12 +3,15 @@
 Each collision geometry of the robot's URDF (meshes loaded through Pinocchio) is replaced by its
 convex hull (qhull, through coal), URDF primitives are kept as they are; scene bodies become
 coal boxes and cylinders. Distances are exact for these convex shapes (coal's GJK) and signed:
-negative when two shapes overlap (EPA penetration depth). Pairs are pre-filtered with bounding
-spheres, so only nearby pairs cost a GJK call (~2 us each). The shapes and bodies sit in one
-Pinocchio ``GeometryModel``: their world placements are updated in C++
-(``pin.updateGeometryPlacements``) and passed to ``coal.distance`` as they are. (Not
-``pin.computeDistance``: its per-pair functor warm-starts GJK from the pair's previous call, so
-its distances depend on the call history, by up to GJK's tolerance, ~1e-6 m.)
+negative when two shapes overlap (EPA penetration depth). Pairs are pre-filtered with lower
+bounds on their distance (bounding spheres for self pairs, the signed distance of a shape's
+bounding centre to the box or cylinder for environment pairs, and the last exact distance
+minus how far the shapes may have moved since), so only nearby pairs cost a GJK call (~2 us
+each). The shapes and bodies sit in one Pinocchio ``GeometryModel``: their world placements
+are updated in C++ (``pin.updateGeometryPlacements``) and passed to ``coal.distance`` as they
+are. (Not ``pin.computeDistance``: its per-pair functor warm-starts GJK from the pair's
+previous call, so its distances depend on the call history, by up to GJK's tolerance, ~1e-6 m;
+``coal.ComputeDistance`` functors too: distances, witness points or normals up to 3e-4 apart.)
 
 For a pair with witness points ``p1`` (on the robot link) and ``p2`` and unit normal ``n`` from
 shape 1 to shape 2 (world frame), the distance changes under a configuration step ``dq``
