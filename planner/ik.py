@@ -532,12 +532,14 @@ def solve_ik(
     for it in range(max_iterations + 1):
         tasks = _kept_tasks(checker, q, task_key, all_targets) if it == 0 and task_key else None
         jacobians_at_q = tasks is None
+        frame_errors = None  # contact rows of A still to build from these (at a step only)
         if tasks is not None:  # a restart from a configuration seen before (line search)
             A[:n_task], b[: 6 * len(targets)] = tasks.A, tasks.b
             pos_err[:], rot_err[:] = tasks.pos_err, tasks.rot_err
             com = tasks.com
         else:
             pin.computeJointJacobians(m, d, q)
+            frame_errors = []
             for k, (fid, oMt) in enumerate(zip(fids, targets, strict=True)):
                 oMf = pin.updateFramePlacement(m, d, fid)
                 fMt = oMf.actInv(oMt)
@@ -546,16 +548,13 @@ def solve_ik(
                     dp = oMt.translation - oMf.translation
                     pos_err[k] = math.sqrt(dp @ dp)  # = np.linalg.norm, without its overhead
                     rot_err[k] = math.sqrt(e[3:] @ e[3:])
-                J = pin.getFrameJacobian(m, d, fid, pin.LOCAL)
-                A[6 * k : 6 * k + 6] = pin.Jlog6(fMt.inverse()) @ J
                 b[6 * k : 6 * k + 6] = e
+                frame_errors.append((fid, fMt))
             if has_com:
                 com = d.com[0]
                 A[6 * len(targets) : n_task] = w_com[:, None] * pin.jacobianCenterOfMass(
                     m, d, False
                 )
-            if it == 0 and task_key:
-                _keep_tasks(checker, q, task_key, all_targets, A, n_task, b, pos_err, rot_err, com)
         if has_com:
             ec = w_com * (target - com)
             com_err = math.sqrt(ec @ ec)
@@ -603,6 +602,12 @@ def solve_ik(
         if it == max_iterations:
             message = f"iteration cap {max_iterations} reached"
             break
+        if frame_errors is not None:  # the contact rows, not needed when the loop stops
+            for k, (fid, fMt) in enumerate(frame_errors):
+                J = pin.getFrameJacobian(m, d, fid, pin.LOCAL)  # d still holds q's Jacobians
+                A[6 * k : 6 * k + 6] = pin.Jlog6(fMt.inverse()) @ J
+            if it == 0 and task_key:
+                _keep_tasks(checker, q, task_key, all_targets, A, n_task, b, pos_err, rot_err, com)
         # QP on the free coordinates
         Wa = A[:, free] * w_rows[:, None]
         wb = b * w_rows
