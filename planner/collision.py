@@ -70,6 +70,13 @@ SMALLEST_WITHOUT_GAPS = 100
 this are below the activation distance (a cold start; ~30 after a pair search)."""
 
 
+GAP_REFRESH = 0.05
+"""[m] the pair search recomputes the bounding gaps once some shape may have moved this much
+since they were last computed (or when many bounds are below the activation distance); in
+between, the bounds only lose the motion (the gaps would raise them by at most about twice
+that)."""
+
+
 class MinClearance(NamedTuple):
     """Smallest distance of a configuration.
 
@@ -363,6 +370,7 @@ class CollisionChecker:
         self._lb = np.full(len(self._pair_ga), -np.inf)
         self._motion = np.zeros(n_s + n_b)  # per geometry [m]; bodies do not move
         self._prev: tuple[np.ndarray, np.ndarray] | None = None
+        self._unrefreshed = np.inf  # [m] most any shape moved since the gaps were computed
         self.gjk_calls = 0
 
     @property
@@ -441,21 +449,21 @@ class CollisionChecker:
             motion[:n_s] = np.sqrt(np.einsum("ij,ij->i", dc, dc))
             motion[:n_s] += angle * self.shapes.radii + 1e-9
             self._lb -= motion.take(self._pair_ga) + motion.take(self._pair_gb)
+            self._unrefreshed += float(motion.max())
         self._prev = (c, R)
 
     def bounds(self) -> tuple:
         """A copy of the distance lower bounds and of the shape poses they hold at (the
         configuration of the last call), for :meth:`restore_bounds`."""
-        return self._lb.copy(), self._prev
+        return self._lb.copy(), self._prev, self._unrefreshed
 
     def restore_bounds(self, bounds: tuple) -> None:
         """Go back to the bounds of :meth:`bounds`: still valid, and the next call measures
         the shapes' motion from their configuration. The IK does so when it restarts from a
         configuration searched before (a line search), which is nearer to its next iterate
         than the last configuration searched (another trial's end)."""
-        lb, prev = bounds
+        lb, self._prev, self._unrefreshed = bounds
         np.copyto(self._lb, lb)
-        self._prev = prev
 
     def _centre_body_distances(self, c: np.ndarray) -> np.ndarray:
         """Signed distances [m] (S, B) of the points ``c`` [m] (S, 3), world, to the bodies
@@ -486,8 +494,11 @@ class CollisionChecker:
         self._update_bounds(c, R)
         checked = self._checked(ignore_limbs, self_collision)
         lb = self._lb
-        if not gaps:
-            return np.flatnonzero((lb < activation) & checked)
+        if not gaps or self._unrefreshed < GAP_REFRESH:
+            idx = np.flatnonzero((lb < activation) & checked)
+            if not gaps or len(idx) <= SMALLEST_WITHOUT_GAPS:
+                return idx
+        self._unrefreshed = 0.0
         gap, n_env = self._gap, self._n_env
         if n_env:
             gap[:n_env] = (self._centre_body_distances(c) - self._env_pad).ravel()

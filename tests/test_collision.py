@@ -350,3 +350,30 @@ def test_centre_body_distances_bound_the_exact_environment_distances(talos):
             if not is_self:
                 worst = max(worst, sd[a, k] - s.radii[a] - dist)
     assert worst <= 0.0, worst
+
+
+def test_small_steps_without_gap_refresh_find_every_close_pair(talos):
+    """Along small steps (an IK's iterates), where the bounding gaps are not recomputed at
+    every call (collision.GAP_REFRESH), pairs() still finds every pair closer than the
+    activation distance with the distances of plain coal.distance calls."""
+    from planner import collision
+
+    m = talos.model
+    d = m.createData()
+    checker = CollisionChecker(talos, _bodies())
+    q = _perturbed(talos, 3, 0.3)
+    rng = np.random.default_rng(7)
+    skipped = 0
+    for _ in range(40):
+        dq = rng.normal(scale=0.004, size=m.nv)
+        dq[6:][talos.locked] = 0.0
+        q = pin.integrate(m, q, dq)
+        pin.forwardKinematics(m, d, q)
+        before = checker._unrefreshed
+        ours = {p[:3]: p[3] for p in checker.pairs(d, activation=0.05)}
+        skipped += checker._unrefreshed > 0 and before < collision.GAP_REFRESH
+        ref = _reference_pairs(checker, d, 0.05)
+        assert set(ours) == set(ref)
+        for key, (dist, *_) in ref.items():
+            assert abs(ours[key] - dist) <= 1e-9
+    assert skipped > 10, skipped
