@@ -3,12 +3,15 @@
 Each collision geometry of the robot's URDF (meshes loaded through Pinocchio) is replaced by its
 convex hull (qhull, through coal), URDF primitives are kept as they are; scene bodies become
 coal boxes and cylinders. Distances are exact for these convex shapes (coal's GJK) and signed:
-negative when two shapes overlap (EPA penetration depth). Pairs are pre-filtered with bounding
-spheres, so only nearby pairs cost a GJK call (~2 us each). The shapes and bodies sit in one
-Pinocchio ``GeometryModel``: their world placements are updated in C++
-(``pin.updateGeometryPlacements``) and passed to ``coal.distance`` as they are. (Not
-``pin.computeDistance``: its per-pair functor warm-starts GJK from the pair's previous call, so
-its distances depend on the call history, by up to GJK's tolerance, ~1e-6 m.)
+negative when two shapes overlap (EPA penetration depth). Pairs are pre-filtered with lower
+bounds on their distance (bounding spheres for self pairs, the signed distance of a shape's
+bounding centre to the box or cylinder for environment pairs, and the last exact distance
+minus how far the shapes may have moved since), so only nearby pairs cost a GJK call (~2 us
+each). The shapes and bodies sit in one Pinocchio ``GeometryModel``: their world placements
+are updated in C++ (``pin.updateGeometryPlacements``) and passed to ``coal.distance`` as they
+are. (Not ``pin.computeDistance``: its per-pair functor warm-starts GJK from the pair's
+previous call, so its distances depend on the call history, by up to GJK's tolerance, ~1e-6 m;
+``coal.ComputeDistance`` functors too: distances, witness points or normals up to 3e-4 apart.)
 
 For a pair with witness points ``p1`` (on the robot link) and ``p2`` and unit normal ``n`` from
 shape 1 to shape 2 (world frame), the distance changes under a configuration step ``dq``
@@ -39,6 +42,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Mapping, Sequence
 from functools import cache
+from types import MappingProxyType
 from typing import NamedTuple
 from xml.etree import ElementTree as ET
 
@@ -59,6 +63,18 @@ CENTRE_SLACK = 1e-6
 """[m] subtracted from the bounding-centre distances computed from a Gram matrix, whose
 rounding error (~1e-7 m at worst for centres a few metres from the origin) it exceeds: the
 sphere gaps stay lower bounds of the exact distances."""
+
+
+SMALLEST_WITHOUT_GAPS = 100
+""":meth:`CollisionChecker.smallest_distance` computes the gaps only when more pair bounds than
+this are below the activation distance (a cold start; ~30 after a pair search)."""
+
+
+GAP_REFRESH = 0.05
+"""[m] the pair search recomputes the bounding gaps once some shape may have moved this much
+since they were last computed (or when many bounds are below the activation distance); in
+between, the bounds only lose the motion (the gaps would raise them by at most about twice
+that)."""
 
 
 class MinClearance(NamedTuple):
@@ -303,21 +319,58 @@ class CollisionChecker:
         self._geoms = (*self.shapes.shapes, *self._bshapes)  # geometry index -> coal shape
         self._res = coal.DistanceResult()
         self._support = _support_columns(self.model)
+        self._shape_support = self._support[self.shapes.joints]  # (S, nv) bool
+        self._pinned_cache: dict = {}
         self._mask_cache: dict = {}
+        self._checked_last: tuple | None = None  # (read-only ignore mapping, flag, filter)
+        # every pair as one flat list of geometry indices (body k is geometry S + k):
+        # the environment pairs (shape-major, as np.argwhere over (S, B)), then the self pairs
         sp = self.shapes.self_pairs
-        radii = self.shapes.radii
-        self._env_radii = radii[:, None] + self._brad[None]  # (S, B) [m]
-        self._self_radii = radii[sp[:, 0]] + radii[sp[:, 1]]  # (P,) [m]
-        n_geoms = len(self.shapes.shapes) + len(self.bodies)
-        self._self_flat = sp[:, 0] * n_geoms + sp[:, 1]  # indices into (S + B, S + B)
+        n_s, n_b = len(self.shapes.shapes), len(self.bodies)
+        env_a, env_b = np.divmod(np.arange(n_s * n_b), max(n_b, 1))
+        self._pair_ga = np.concatenate([env_a, sp[:, 0]]).astype(int)
+        self._pair_gb = np.concatenate([env_b + n_s, sp[:, 1]]).astype(int)
+        self._n_env = n_s * n_b
+        radii = np.concatenate([self.shapes.radii, self._brad])  # per geometry [m]
+        # self pair gap = centre distance - _self_pad [m], centre distances from a Gram matrix
+        self._self_pad = radii[sp[:, 0]] + radii[sp[:, 1]] + CENTRE_SLACK  # (P,)
+        self._self_flat = sp[:, 0] * n_s + sp[:, 1]  # into (S, S)
+        # environment pair gap = signed distance of the shape's bounding centre to the body
+        # (exact for a box or a cylinder; 1-Lipschitz, so minus the radius it stays below the
+        # distance of every point of the shape) - radius - CENTRE_SLACK: far tighter than the
+        # bodies' bounding spheres (a 4 m ground box, 1.3 m rails)
+        self._body_rot = np.array([b.rotation for b in self.bodies], dtype=float).reshape(-1, 3, 3)
+        self._body_cyl = np.array([isinstance(b, Cylinder) for b in self.bodies], dtype=bool)
+        self._body_half = np.array(
+            [
+                [b.radius, 0.0, b.length / 2] if isinstance(b, Cylinder) else np.asarray(b.size) / 2
+                for b in self.bodies
+            ],
+            dtype=float,
+        ).reshape(-1, 3)
+        # body frame coordinates of a world point p: p @ _body_axes - _body_offset, columns
+        # (x of every body, then y, then z)
+        self._body_axes = self._body_rot.transpose(1, 2, 0).reshape(3, -1)
+        self._body_offset = np.einsum("bj,bjk->kb", self._bpos, self._body_rot).ravel()
+        self._env_pad = self.shapes.radii[:, None] + CENTRE_SLACK  # (S, 1)
+        self._gap = np.empty(len(self._pair_ga))  # scratch, flat pairs
+        # joints carrying shapes, and each shape's bounding centre, homogeneous, (4, S)
+        self._frame_joints, self._frame_of_shape = np.unique(
+            self.shapes.joints, return_inverse=True
+        )
+        self._frame_joints = self._frame_joints.tolist()
+        self._centres_h = np.vstack([self.shapes.centres.T, np.ones(n_s)])
+        # centre s, axis i = row 3 * (joint of s) + i, column s of (3 J, 4) @ (4, S)
+        rows = 3 * self._frame_of_shape[:, None] + np.arange(3)[None]
+        self._centre_flat = rows * n_s + np.arange(n_s)[:, None]  # (S, 3)
         self._data = self.model.createData()
         self.work_data = self.model.createData()
         # temporal coherence: lower bounds [m] on every pair's distance, kept valid by
         # subtracting how far each shape may have moved since the previous call
-        n = len(self.shapes.shapes)
-        self._env_lb = np.full((n, len(self.bodies)), -np.inf)
-        self._self_lb = np.full(len(self.shapes.self_pairs), -np.inf)
+        self._lb = np.full(len(self._pair_ga), -np.inf)
+        self._motion = np.zeros(n_s + n_b)  # per geometry [m]; bodies do not move
         self._prev: tuple[np.ndarray, np.ndarray] | None = None
+        self._unrefreshed = np.inf  # [m] most any shape moved since the gaps were computed
         self.gjk_calls = 0
 
     @property
@@ -325,42 +378,55 @@ class CollisionChecker:
         return self.shapes.self_pairs_skipped
 
     def _mask(self, ignore_limbs: IgnoreLimbs) -> np.ndarray:
-        """Boolean (S, B): environment pairs left out (cached per distinct argument)."""
-        if not ignore_limbs:
-            return np.zeros((len(self.shapes.shapes), len(self.bodies)), dtype=bool)
-        if isinstance(ignore_limbs, Mapping):
-            items = tuple((lb, tuple(int(i) for i in idx)) for lb, idx in ignore_limbs.items())
-        else:
-            items = tuple((lb, tuple(range(len(self.bodies)))) for lb in ignore_limbs)
-        mask = self._mask_cache.get(items)
-        if mask is not None:
-            return mask
+        """Boolean (S, B): environment pairs left out."""
+        items = self._mask_items(ignore_limbs)
         mask = np.zeros((len(self.shapes.shapes), len(self.bodies)), dtype=bool)
         for limb, idx in items:
             self.robot.limb(limb)  # raises LimbNotFound
             mask[np.ix_(self.shapes.distal[limb], list(idx))] = True
-        mask.setflags(write=False)
-        if len(self._mask_cache) > 64:
-            self._mask_cache.clear()
-        self._mask_cache[items] = mask
         return mask
 
-    def _joint_frames(self, data) -> tuple[np.ndarray, np.ndarray]:
-        """Rotation (S, 3, 3) and bounding-sphere centre [m] (S, 3) of each shape's joint and
-        shape, world frame (``data.oMi`` read once, as a list: half the cost of indexing)."""
-        H = np.array([M.homogeneous for M in data.oMi.tolist()])[self.shapes.joints]
-        R = H[:, :3, :3]
-        c = np.einsum("sij,sj->si", R, self.shapes.centres) + H[:, :3, 3]
-        return R, c
+    def _mask_items(self, ignore_limbs: IgnoreLimbs) -> tuple:
+        if not ignore_limbs:
+            return ()
+        if isinstance(ignore_limbs, Mapping):
+            return tuple((lb, tuple(int(i) for i in idx)) for lb, idx in ignore_limbs.items())
+        return tuple((lb, tuple(range(len(self.bodies)))) for lb in ignore_limbs)
 
-    def _centre_distances(self, c: np.ndarray) -> np.ndarray:
-        """Distances [m] between the bounding centres of the shapes, then of the bodies,
-        (S + B, S + B), from one Gram matrix (``|x - y|^2 = |x|^2 + |y|^2 - 2 x.y``), lowered
-        by :data:`CENTRE_SLACK` to stay below the exact distances despite the rounding."""
-        x = np.concatenate([c, self._bpos]) if self.bodies else c
-        sq = np.einsum("ij,ij->i", x, x)
-        d2 = sq[:, None] + sq[None] - 2.0 * (x @ x.T)
-        return np.sqrt(np.maximum(d2, 0.0)) - CENTRE_SLACK
+    def _checked(self, ignore_limbs: IgnoreLimbs, self_collision: bool) -> np.ndarray:
+        """Boolean (N,) over the flat pairs: those checked (cached per distinct argument; a
+        read-only mapping of tuples, as :func:`planner.ik.solve_ik` passes, by identity)."""
+        last = self._checked_last
+        if last is not None and last[0] is ignore_limbs and last[1] == self_collision:
+            return last[2]
+        key = (self._mask_items(ignore_limbs), bool(self_collision))
+        out = self._mask_cache.get(key)
+        if out is None:
+            out = self._checked_pairs(ignore_limbs, self_collision)
+            if len(self._mask_cache) > 64:
+                self._mask_cache.clear()
+            self._mask_cache[key] = out
+        if isinstance(ignore_limbs, MappingProxyType) and all(
+            isinstance(v, tuple) for v in ignore_limbs.values()
+        ):
+            self._checked_last = (ignore_limbs, self_collision, out)
+        return out
+
+    def _checked_pairs(self, ignore_limbs: IgnoreLimbs, self_collision: bool) -> np.ndarray:
+        out = np.zeros(len(self._pair_ga), dtype=bool)
+        out[: self._n_env] = ~self._mask(ignore_limbs).ravel()
+        out[self._n_env :] = self_collision
+        out.setflags(write=False)
+        return out
+
+    def _joint_frames(self, data) -> tuple[np.ndarray, np.ndarray]:
+        """Rotations (J, 3, 3) of the joints carrying shapes and bounding-sphere centres [m]
+        (S, 3) of the shapes, world frame (``data.oMi`` read once, as a list: half the cost of
+        indexing; the centres from one product of every joint with every centre)."""
+        oMi = data.oMi.tolist()
+        H = np.array([oMi[j].homogeneous for j in self._frame_joints])  # (J, 4, 4)
+        c = (H[:, :3].reshape(-1, 4) @ self._centres_h).take(self._centre_flat)
+        return H[:, :3, :3], c
 
     def _update_bounds(self, c: np.ndarray, R: np.ndarray) -> None:
         """Lower the distance bounds by the largest motion of each shape since the last call.
@@ -370,19 +436,121 @@ class CollisionChecker:
 
         Args:
             c: bounding-sphere centres [m], world, (S, 3).
-            R: rotations of the shapes' joints, world, (S, 3, 3).
+            R: rotations of the joints carrying shapes (:meth:`_joint_frames`), world,
+                (J, 3, 3).
         """
         if self._prev is not None:
             c0, R0 = self._prev
-            cos = (np.einsum("sij,sij->s", R0, R) - 1.0) / 2.0
-            angle = np.arccos(np.clip(cos, -1.0, 1.0))
+            cos = (np.einsum("jik,jik->j", R0, R) - 1.0) / 2.0
+            angle = np.arccos(np.clip(cos, -1.0, 1.0)).take(self._frame_of_shape)
             dc = c - c0
-            motion = np.sqrt(np.einsum("ij,ij->i", dc, dc)) + angle * self.shapes.radii + 1e-9
-            self._env_lb -= motion[:, None]
-            if len(self._self_lb):
-                pairs = self.shapes.self_pairs
-                self._self_lb -= motion[pairs[:, 0]] + motion[pairs[:, 1]]
+            motion = self._motion
+            n_s = len(c)
+            motion[:n_s] = np.sqrt(np.einsum("ij,ij->i", dc, dc))
+            motion[:n_s] += angle * self.shapes.radii + 1e-9
+            self._lb -= motion.take(self._pair_ga) + motion.take(self._pair_gb)
+            self._unrefreshed += float(motion.max())
         self._prev = (c, R)
+
+    def bounds(self) -> tuple:
+        """A copy of the distance lower bounds and of the shape poses they hold at (the
+        configuration of the last call), for :meth:`restore_bounds`."""
+        return self._lb.copy(), self._prev, self._unrefreshed
+
+    def restore_bounds(self, bounds: tuple) -> None:
+        """Go back to the bounds of :meth:`bounds`: still valid, and the next call measures
+        the shapes' motion from their configuration. The IK does so when it restarts from a
+        configuration searched before (a line search), which is nearer to its next iterate
+        than the last configuration searched (another trial's end)."""
+        lb, self._prev, self._unrefreshed = bounds
+        np.copyto(self._lb, lb)
+
+    def _centre_body_distances(self, c: np.ndarray) -> np.ndarray:
+        """Signed distances [m] (S, B) of the points ``c`` [m] (S, 3), world, to the bodies
+        (positive outside), as :meth:`planner.geometry.Box.signed_distance` and
+        :meth:`planner.geometry.Cylinder.signed_distance` compute them (component by
+        component: numpy's reductions over an axis of 3 cost more than the rest)."""
+        n_b = len(self.bodies)
+        local = c @ self._body_axes - self._body_offset  # (S, 3 B): x of every body, y, z
+        x, y, z = local[:, :n_b], local[:, n_b : 2 * n_b], local[:, 2 * n_b :]
+        hx, hy, hz = self._body_half.T
+        qx, qy, qz = np.abs(x) - hx, np.abs(y) - hy, np.abs(z) - hz
+        if self._body_cyl.any():  # (radial, -inf, axial) excess for the cylinders
+            cyl = self._body_cyl
+            qx = np.where(cyl, np.sqrt(x * x + y * y) - hx, qx)
+            qy = np.where(cyl, -np.inf, qy)
+        ox, oy, oz = np.maximum(qx, 0.0), np.maximum(qy, 0.0), np.maximum(qz, 0.0)
+        inside = np.minimum(np.maximum(np.maximum(qx, qy), qz), 0.0)
+        return np.sqrt(ox * ox + oy * oy + oz * oz) + inside
+
+    def _candidates(
+        self, data, ignore_limbs, activation, self_collision, gaps: bool = True
+    ) -> np.ndarray:
+        """Indices (ascending) of the flat pairs checked whose distance lower bound is below
+        ``activation`` [m], after updating the bounds to the configuration of ``data`` (by
+        the shapes' motion, then, with ``gaps``, by the bounding-sphere and centre-to-body
+        gaps at this configuration)."""
+        R, c = self._joint_frames(data)
+        self._update_bounds(c, R)
+        checked = self._checked(ignore_limbs, self_collision)
+        lb = self._lb
+        if not gaps or self._unrefreshed < GAP_REFRESH:
+            idx = np.flatnonzero((lb < activation) & checked)
+            if not gaps or len(idx) <= SMALLEST_WITHOUT_GAPS:
+                return idx
+        self._unrefreshed = 0.0
+        gap, n_env = self._gap, self._n_env
+        if n_env:
+            gap[:n_env] = (self._centre_body_distances(c) - self._env_pad).ravel()
+        if len(gap) > n_env:
+            # bounding-sphere gaps: centre distances from one Gram matrix
+            # (|x - y|^2 = |x|^2 + |y|^2 - 2 x.y) minus the radii and CENTRE_SLACK
+            sq = np.einsum("ij,ij->i", c, c)
+            d2 = (sq[:, None] + sq[None]) - 2.0 * (c @ c.T)
+            gap[n_env:] = np.sqrt(np.maximum(d2.take(self._self_flat), 0.0)) - self._self_pad
+        np.maximum(lb, gap, out=lb)
+        return np.flatnonzero((lb < activation) & checked)
+
+    def smallest_distance(
+        self,
+        data,
+        ignore_limbs: IgnoreLimbs = (),
+        activation: float = np.inf,
+        self_collision: bool = True,
+    ) -> float:
+        """The smallest distance [m] of :meth:`nearby`'s pairs (``inf`` when none is closer
+        than ``activation``), equal to ``nearby(...).dist.min()``, with fewer GJK calls: the
+        pairs are visited by increasing distance lower bound, and the search stops at the
+        first bound at or above the smallest distance found (no witness points). The gaps
+        are left out while few bounds are below ``activation`` (after a pair search, the
+        pairs below it have exact bounds and the search stops long before the others)."""
+        idx = self._candidates(data, ignore_limbs, activation, self_collision, gaps=False)
+        if len(idx) > SMALLEST_WITHOUT_GAPS:
+            self._prev = None  # the motion is already subtracted; now the gaps
+            idx = self._candidates(data, ignore_limbs, activation, self_collision)
+        if not len(idx):
+            return np.inf
+        lb = self._lb
+        order = idx[np.argsort(lb[idx], kind="stable")]
+        pin.updateGeometryPlacements(self.model, data, self._geom_model, self._geom_data)
+        geoms, oMg = self._geoms, self._geom_data.oMg.tolist()
+        distance, req, res = coal.distance, self._req, self._res
+        best = np.inf
+        for k, bound, i, j in zip(
+            order.tolist(),
+            lb[order].tolist(),
+            self._pair_ga[order].tolist(),
+            self._pair_gb[order].tolist(),
+            strict=True,
+        ):
+            if bound >= best:
+                break
+            res.clear()
+            d = distance(geoms[i], oMg[i], geoms[j], oMg[j], req, res)
+            self.gjk_calls += 1
+            lb[k] = d
+            best = min(best, d)
+        return best if best < activation else np.inf
 
     def nearby(
         self,
@@ -405,55 +573,34 @@ class CollisionChecker:
             [m] and unit normals from ``a`` to ``b``, world frame.
         """
         s = self.shapes
-        R, c = self._joint_frames(data)
-        self._update_bounds(c, R)
-        env_idx = np.zeros((0, 2), dtype=int)
-        self_idx = np.zeros(0, dtype=int)
-        dc = self._centre_distances(c)
-        n_s = len(s.shapes)
-        if self.bodies:
-            gap = dc[:n_s, n_s:] - self._env_radii
-            env_lb = np.maximum(self._env_lb, gap)
-            self._env_lb = env_lb
-            near = env_lb < activation
-            if ignore_limbs:
-                near &= ~self._mask(ignore_limbs)
-            env_idx = np.argwhere(near)
-        if self_collision and len(s.self_pairs):
-            gap = dc.ravel()[self._self_flat] - self._self_radii
-            self_lb = np.maximum(self._self_lb, gap)
-            self._self_lb = self_lb
-            self_idx = np.flatnonzero(self_lb < activation)
-        n_env = len(env_idx)
-        pair_a = np.concatenate([env_idx[:, 0], s.self_pairs[self_idx, 0]])
-        pair_b = np.concatenate([env_idx[:, 1], s.self_pairs[self_idx, 1]])
-        n_pairs = len(pair_a)
+        idx = self._candidates(data, ignore_limbs, activation, self_collision)
+        lb = self._lb
+        n_pairs = len(idx)
+        ga, gb = self._pair_ga[idx], self._pair_gb[idx]
         if n_pairs:
             pin.updateGeometryPlacements(self.model, data, self._geom_model, self._geom_data)
-        # geometry index of the second shape: body k is geometry S + k
-        geom_b = np.where(np.arange(n_pairs) < n_env, pair_b + len(s.shapes), pair_b)
-        dist = np.empty(n_pairs)
-        kept, p1, p2, n = [], [], [], []
+        dist, kept, p1, p2, n = [], [], [], [], []
         geoms, oMg = self._geoms, self._geom_data.oMg.tolist()
         distance, req, res = coal.distance, self._req, self._res
-        for k, (ga, gb) in enumerate(zip(pair_a.tolist(), geom_b.tolist(), strict=True)):
+        for k, (i, j) in enumerate(zip(ga.tolist(), gb.tolist(), strict=True)):
             res.clear()
-            d = dist[k] = distance(geoms[ga], oMg[ga], geoms[gb], oMg[gb], req, res)
+            d = distance(geoms[i], oMg[i], geoms[j], oMg[j], req, res)
+            dist.append(d)
             if d < activation:
                 kept.append(k)
                 p1.append(res.getNearestPoint1())  # a copy
                 p2.append(res.getNearestPoint2())
                 n.append(res.normal.copy())  # a view into res, which is reused
         self.gjk_calls += n_pairs
-        if n_env:
-            self._env_lb[env_idx[:, 0], env_idx[:, 1]] = dist[:n_env]
-        if len(self_idx):
-            self._self_lb[self_idx] = dist[n_env:]
+        dist = np.array(dist, dtype=float)
+        lb[idx] = dist
         kept = np.array(kept, dtype=int)
+        is_self = idx[kept] >= self._n_env
+        b = gb[kept]
         return NearbyPairs(
-            pair_a[kept],
-            pair_b[kept],
-            kept >= n_env,
+            ga[kept],
+            np.where(is_self, b, b - len(s.shapes)),
+            is_self,
             dist[kept],
             np.array(p1).reshape(-1, 3),
             np.array(p2).reshape(-1, 3),
@@ -541,20 +688,39 @@ class CollisionChecker:
         # n^T J_p = n^T Jv - (n x p)^T Jw.
         J = data.J
         Jv, Jw = J[:3], J[3:]
-        joints = self.shapes.joints
-        G = (f.n @ Jv - _cross(f.n, f.p1) @ Jw) * self._support[joints[a]]
-        if is_self.any():
+        support = self._shape_support
+        G = (f.n @ Jv - _cross(f.n, f.p1) @ Jw) * support[a]
+        n_self = int(np.count_nonzero(is_self))
+        if n_self:
             s = is_self
-            G[s] -= (f.n[s] @ Jv - _cross(f.n[s], f.p2[s]) @ Jw) * self._support[joints[b[s]]]
-        m = np.where(is_self, self_margin, margin)
-        pinned = np.zeros(len(self.shapes.shapes), dtype=bool)
-        for limb in hold_inside:
-            pinned |= self.shapes.distal[limb]
-        if pinned.any():
-            hold = pinned[a] | (is_self & pinned[np.where(is_self, b, 0)])
+            G[s] -= (f.n[s] @ Jv - _cross(f.n[s], f.p2[s]) @ Jw) * support[b[s]]
+        m = np.where(is_self, self_margin, margin) if n_self else np.full(len(a), margin)
+        pinned = self._pinned(hold_inside)
+        if pinned is not None:
+            hold = pinned[a]
+            if n_self:
+                hold |= is_self & pinned[np.where(is_self, b, 0)]
             m = np.where(hold, np.minimum(m, np.maximum(dist, 0.0)), m)
         h = gain * (dist - m)
         return G, h
+
+    def _pinned(self, hold_inside: Iterable[str]) -> np.ndarray | None:
+        """Boolean (S,): the distal shapes of the limbs ``hold_inside``, or ``None`` if none
+        (cached per distinct tuple of names)."""
+        key = tuple(hold_inside)
+        cache = self._pinned_cache
+        if key in cache:
+            return cache[key]
+        pinned = np.zeros(len(self.shapes.shapes), dtype=bool)
+        for limb in key:
+            pinned |= self.shapes.distal[limb]
+        out = pinned if pinned.any() else None
+        if out is not None:
+            out.setflags(write=False)
+        if len(cache) > 64:
+            cache.clear()
+        cache[key] = out
+        return out
 
     def min_clearance(
         self,

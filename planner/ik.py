@@ -31,7 +31,9 @@ import math
 from collections import OrderedDict
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import lru_cache
 from types import MappingProxyType
+from typing import NamedTuple
 
 import numpy as np
 import pinocchio as pin
@@ -113,9 +115,25 @@ def clear_linearisation_caches() -> None:
     that repeating one solve measures the work, not the cache)."""
     for checker in _CHECKERS.values():
         checker.__dict__.pop("_rows_cache", None)
+        checker.__dict__.pop("_task_cache", None)
 
 
-def _check_inputs(robot, contacts, com_target, com_weights, solver):
+_VALID_CONTACTS: OrderedDict = OrderedDict()
+
+
+def _check_contacts(robot, contacts):
+    """Raise on a malformed contact tuple; a tuple already checked for ``robot`` (the same
+    objects, kept and compared with ``is``; ``ContactState`` is frozen, its arrays
+    read-only) is not checked again: the optimizer solves ~50 IKs on one stance."""
+    key = (id(robot), tuple(id(c) for c in contacts))
+    hit = _VALID_CONTACTS.get(key)
+    if (
+        hit is not None
+        and hit[0] is robot
+        and all(a is b for a, b in zip(hit[1], contacts, strict=True))
+    ):
+        _VALID_CONTACTS.move_to_end(key)
+        return
     limbs = []
     for i, c in enumerate(contacts):
         if not isinstance(c, ContactState):
@@ -127,6 +145,13 @@ def _check_inputs(robot, contacts, com_target, com_weights, solver):
         for name, arr in (("position", c.position), ("rotation", c.rotation)):
             if not np.all(np.isfinite(arr)):
                 raise InvalidInput(f"contacts[{i}].{name}", arr.tolist(), "must be finite")
+    _VALID_CONTACTS[key] = (robot, tuple(contacts))
+    while len(_VALID_CONTACTS) > 16:
+        _VALID_CONTACTS.popitem(last=False)
+
+
+def _check_inputs(robot, contacts, com_target, com_weights, solver):
+    _check_contacts(robot, contacts)
     w = np.asarray(com_weights, dtype=float)
     if w.shape != (3,) or not np.all(np.isfinite(w)) or np.any(w < 0):
         raise InvalidInput("com_weights", com_weights, "expected 3 finite non-negative weights")
@@ -149,7 +174,8 @@ def _check_reach(robot, contacts, q, reach_margin, d):
     for c in contacts:
         limb = robot.limb(c.limb)
         root = d.oMi[m.getJointId(limb.own_joints[0])].translation
-        dist = float(np.linalg.norm(c.position - root))
+        dp = c.position - root
+        dist = math.sqrt(dp @ dp)
         margin = 0.1 * limb.length if reach_margin is None else reach_margin
         if dist > limb.length + margin:
             raise UnreachableContact(
@@ -162,7 +188,8 @@ def _check_reach(robot, contacts, q, reach_margin, d):
 
 
 def _touched_bodies(checker, contacts, touch_distance):
-    """``{limb: indices of the bodies within touch_distance [m] of its contact region}``.
+    """``{limb: indices of the bodies within touch_distance [m] of its contact region}``, a
+    read-only mapping to tuples.
 
     The region is sampled at the contact point and at the ends of its CoP region (Eq. 3:
     ``+-l_x`` along contact x, ``+-l_y`` along y): a foot whose sole centre is set back
@@ -189,7 +216,8 @@ def _touched_bodies(checker, contacts, touch_distance):
             if float(np.min(b.signed_distance(pts)[0])) <= touch_distance
         ]
         if near:
-            out[c.limb] = near
+            out[c.limb] = tuple(near)
+    out = MappingProxyType(out)  # read-only: the checker caches its filter by identity
     if len(cache) > 256:
         cache.clear()
     cache[key] = out
@@ -197,41 +225,83 @@ def _touched_bodies(checker, contacts, touch_distance):
 
 
 class _Linearisation:
-    """The collision pairs of one IK configuration and, once asked for, their rows."""
+    """The collision pairs of one IK configuration, the checker's distance bounds right
+    after their search and, once asked for, their rows."""
 
-    __slots__ = ("pairs", "rows")
+    __slots__ = ("bounds", "pairs", "rows")
 
-    def __init__(self, pairs):
+    def __init__(self, pairs, bounds):
         self.pairs = pairs
+        self.bounds = bounds
         self.rows = None
 
 
-def _linearisation(checker, d, q, activation, ignore, self_collision) -> _Linearisation:
-    """``checker.nearby`` at ``q`` (``d`` holds its kinematics), kept for reuse.
+def _linearisation(
+    checker, d, q, activation, ignore, self_collision, compute: bool = True
+) -> _Linearisation | None:
+    """``checker.nearby`` at ``q`` (``d`` holds its kinematics), kept for reuse (with
+    ``compute=False`` only a kept one, else ``None``).
 
     The last few are kept on the checker by (``q``, arguments): the optimizer starts several
     IKs from the same ``q`` (a line search), whose first linearisation is then reused
     (measured on the ladder balance: 32 of 102). The distances do not depend on the checker's
     history (:meth:`CollisionChecker.pairs`), so a reused result equals a recomputed one.
     """
-    key = (
-        q.tobytes(),
-        activation,
-        tuple((limb, tuple(idx)) for limb, idx in ignore.items()),
-        self_collision,
-    )
+    key = (q.tobytes(), activation, tuple(ignore.items()), self_collision)
     cache = checker.__dict__.setdefault("_rows_cache", OrderedDict())
     hit = cache.get(key)
     if hit is not None:
         cache.move_to_end(key)
+        checker.restore_bounds(hit.bounds)  # tighter at the next iterate than the last ones
         return hit
+    if not compute:
+        return None
     pairs = checker.nearby(d, ignore, activation, self_collision)
     for arr in pairs:
         arr.setflags(write=False)  # shared by the IKs that reuse it
-    out = cache[key] = _Linearisation(pairs)
+    out = cache[key] = _Linearisation(pairs, checker.bounds())
     while len(cache) > 8:
         cache.popitem(last=False)
     return out
+
+
+class _Tasks(NamedTuple):
+    """The task rows of one IK configuration: ``A`` (contacts, soft targets, CoM; the CoM
+    rows weighted by axis), the contact errors ``b``, the errors' norms and the CoM [m]."""
+
+    targets: tuple
+    A: np.ndarray
+    b: np.ndarray
+    pos_err: np.ndarray
+    rot_err: np.ndarray
+    com: np.ndarray
+
+
+def _kept_tasks(checker, q, key, targets) -> _Tasks | None:
+    """The :class:`_Tasks` kept for ``q`` and ``key`` (the targets' identities, checked with
+    ``is``; ``ContactState`` is frozen), or ``None``."""
+    hit = checker.__dict__.get("_task_cache", {}).get((q.tobytes(), key))
+    if hit is None or not all(a is b for a, b in zip(hit.targets, targets, strict=True)):
+        return None
+    return hit
+
+
+def _keep_tasks(checker, q, key, targets, A, n_task, b, pos_err, rot_err, com) -> None:
+    """Keep the task rows of the first iteration at ``q``: the optimizer starts several IKs
+    from one configuration (its line search), whose first rows are then copied, not
+    recomputed (the same values: they depend on ``q`` and the targets only)."""
+    cache = checker.__dict__.setdefault("_task_cache", OrderedDict())
+    out = _Tasks(
+        targets,
+        A[:n_task].copy(),
+        b[: 6 * len(targets)].copy(),
+        pos_err.copy(),
+        rot_err.copy(),
+        None if com is None else np.array(com),
+    )
+    cache[(q.tobytes(), key)] = out
+    while len(cache) > 8:
+        cache.popitem(last=False)
 
 
 def _rows(checker, d, lin: _Linearisation, margin, gain, pinned):
@@ -245,14 +315,50 @@ def _rows(checker, d, lin: _Linearisation, margin, gain, pinned):
     return lin.rows[1], lin.rows[2]
 
 
+@lru_cache(maxsize=32)
+def _layout(robot, sizes, task_weights, regularisation):
+    """What :func:`solve_ik` builds from its arguments alone, read-only (kept for the last
+    few): the free velocity indices (the free-flyer, then the unlocked actuated joints), the
+    position limits of the free actuated joints (nq indices ``free[6:] + 1``), the
+    regularisation diagonal and the weight of every task row.
+
+    Args:
+        sizes: contacts, soft targets, task rows, gravity rows.
+        task_weights: position, rotation, soft, CoM and gravity weights.
+        regularisation: damping and posture weight.
+    """
+    nc, n_soft, rows, n_grav = sizes
+    position_weight, rotation_weight, soft_weight, com_weight, gravity_weight = task_weights
+    damping, posture_weight = regularisation
+    m = robot.model
+    free = np.concatenate([np.arange(6), 6 + np.flatnonzero(~robot.locked)])
+    fa = free[6:]
+    lower, upper = m.lowerPositionLimit[fa + 1], m.upperPositionLimit[fa + 1]
+    per_frame = np.r_[[position_weight] * 3, [rotation_weight] * 3]
+    weights = np.concatenate([np.tile(per_frame, nc), np.tile(soft_weight * per_frame, n_soft)])
+    reg = np.full(len(free), damping)
+    reg[6:] += posture_weight
+    w_rows = np.concatenate(
+        [weights, [com_weight] * (rows - len(weights) - n_grav), [gravity_weight] * n_grav]
+    )
+    out = (free, lower, upper, reg, w_rows)
+    for arr in out:
+        arr.setflags(write=False)
+    return out
+
+
 def _solve_step(P, g, G, h, lb, ub, solver):
     """QP step, checked; on failure a retry with non-negative ``h``, then damped least squares.
 
     Returns:
         dq (n,), and which method produced it ("qp", "qp-relaxed" or "dls").
     """
-    for tag, hh in (("qp", h), ("qp-relaxed", np.maximum(h, 0.0))):
-        if tag == "qp-relaxed" and not np.any(h < 0):
+    for tag in ("qp", "qp-relaxed"):
+        if tag == "qp":
+            hh = h
+        elif np.any(h < 0):
+            hh = np.maximum(h, 0.0)
+        else:
             break
         try:
             if solver == "daqp":
@@ -272,7 +378,7 @@ def _solve_step(P, g, G, h, lb, ub, solver):
         if x is None or not np.all(np.isfinite(x)):
             continue
         tol = 1e-6
-        if np.any(x < lb - tol) or np.any(x > ub + tol):
+        if ((x < lb - tol) | (x > ub + tol)).any():
             continue
         if len(hh) and np.any(G @ x > hh + tol * (1 + np.abs(hh))):
             continue
@@ -390,31 +496,26 @@ def solve_ik(
     pinned = tuple(c.limb for c in contacts) if hold_inside_margin else ()
     check_collisions = bool(checker.bodies) or self_collision
     nv = m.nv
-    free = np.concatenate([np.arange(6), 6 + np.flatnonzero(~robot.locked)])
-    fa = free[6:]  # free actuated velocity indices
-    lower, upper = m.lowerPositionLimit[fa + 1], m.upperPositionLimit[fa + 1]
     nc = len(contacts)
     targets = [pin.SE3(c.rotation, c.position) for c in (*contacts, *soft_targets)]
     fids = [robot.limb(c.limb).frame_id for c in (*contacts, *soft_targets)]
-    per_frame = np.r_[[position_weight] * 3, [rotation_weight] * 3]
-    weights = np.concatenate(
-        [np.tile(per_frame, nc), np.tile(soft_weight * per_frame, len(soft_targets))]
-    )
-    has_com = target is not None and np.any(w_com > 0)
+    has_com = target is not None and bool(np.any(w_com > 0))
     grav = np.asarray(gravity_joints, dtype=int)  # velocity indices
     n_grav = len(grav)
     w_tau = 1.0 / np.asarray(robot.tau_max)[grav - 6] if n_grav else np.zeros(0)
     d_grav = m.createData() if n_grav else None  # keeps d's Jacobians untouched
     rows = 6 * len(targets) + (3 if has_com else 0) + n_grav
+    free, lower, upper, reg, w_rows = _layout(
+        robot,
+        (nc, len(soft_targets), rows, n_grav),
+        (position_weight, rotation_weight, soft_weight, com_weight, gravity_weight),
+        (damping, posture_weight),
+    )
+    fa = free[6:]  # free actuated velocity indices
     A = np.zeros((rows, nv))
     b = np.zeros(rows)
-    reg = np.full(len(free), damping)
-    reg[6:] += posture_weight
     q_ref = robot.q_reference
     lb, ub = np.empty(len(free)), np.empty(len(free))
-    w_rows = np.concatenate(
-        [weights, [com_weight] * (rows - len(weights) - n_grav), [gravity_weight] * n_grav]
-    )
 
     best, since_best, message = np.inf, 0, ""
     grav_prev = grav_res = np.inf
@@ -423,41 +524,63 @@ def solve_ik(
     com_err, clearance, it = 0.0, np.inf, 0
     converged = False
     methods = set()
+    n_task = 6 * len(targets) + (3 if has_com else 0)  # rows cached with the tasks
+    task_key, com = None, None
+    if not n_grav:
+        all_targets = (*contacts, *soft_targets)
+        task_key = (tuple(id(c) for c in all_targets), w_com.tobytes(), has_com)
     for it in range(max_iterations + 1):
-        pin.computeJointJacobians(m, d, q)
-        for k, (fid, oMt) in enumerate(zip(fids, targets, strict=True)):
-            oMf = pin.updateFramePlacement(m, d, fid)
-            fMt = oMf.actInv(oMt)
-            e = pin.log6(fMt).vector
-            if k < nc:
-                dp = oMt.translation - oMf.translation
-                pos_err[k] = math.sqrt(dp @ dp)  # = np.linalg.norm, without its overhead
-                rot_err[k] = math.sqrt(e[3:] @ e[3:])
-            J = pin.getFrameJacobian(m, d, fid, pin.LOCAL)
-            A[6 * k : 6 * k + 6] = pin.Jlog6(fMt.inverse()) @ J
-            b[6 * k : 6 * k + 6] = e
+        tasks = _kept_tasks(checker, q, task_key, all_targets) if it == 0 and task_key else None
+        jacobians_at_q = tasks is None
+        frame_errors = None  # contact rows of A still to build from these (at a step only)
+        if tasks is not None:  # a restart from a configuration seen before (line search)
+            A[:n_task], b[: 6 * len(targets)] = tasks.A, tasks.b
+            pos_err[:], rot_err[:] = tasks.pos_err, tasks.rot_err
+            com = tasks.com
+        else:
+            pin.computeJointJacobians(m, d, q)
+            frame_errors = []
+            for k, (fid, oMt) in enumerate(zip(fids, targets, strict=True)):
+                oMf = pin.updateFramePlacement(m, d, fid)
+                fMt = oMf.actInv(oMt)
+                e = pin.log6(fMt).vector
+                if k < nc:
+                    dp = oMt.translation - oMf.translation
+                    pos_err[k] = math.sqrt(dp @ dp)  # = np.linalg.norm, without its overhead
+                    rot_err[k] = math.sqrt(e[3:] @ e[3:])
+                b[6 * k : 6 * k + 6] = e
+                frame_errors.append((fid, fMt))
+            if has_com:
+                com = d.com[0]
+                A[6 * len(targets) : n_task] = w_com[:, None] * pin.jacobianCenterOfMass(
+                    m, d, False
+                )
         if has_com:
-            Jc = pin.jacobianCenterOfMass(m, d, False)
-            ec = w_com * (target - d.com[0])
+            ec = w_com * (target - com)
             com_err = math.sqrt(ec @ ec)
-            r_com = 6 * len(targets)
-            A[r_com : r_com + 3] = w_com[:, None] * Jc
-            b[r_com : r_com + 3] = ec
+            b[6 * len(targets) : n_task] = ec
         if n_grav:  # normalised gravity torques of the given joints, toward zero
             dg_dq = pin.computeGeneralizedGravityDerivatives(m, d_grav, q)
             g_q = pin.computeGeneralizedGravity(m, d_grav, q)
             A[rows - n_grav :] = w_tau[:, None] * dg_dq[grav]
             b[rows - n_grav :] = -w_tau * g_q[grav]
             grav_res = float(np.linalg.norm(b[rows - n_grav :]))
-        if check_collisions:
-            lin = _linearisation(checker, d, q, activation, ignore, self_collision)
-            dist = lin.pairs.dist
-            clearance = float(dist.min()) if len(dist) else np.inf
         score = max(
             float(np.max(pos_err / position_tol, initial=0.0)),
             float(np.max(rot_err / rotation_tol, initial=0.0)),
             com_err / com_tol if has_com else 0.0,
         )
+        lin = None
+        if check_collisions and score <= 1.0:  # the clearance decides convergence
+            lin = _linearisation(checker, d, q, activation, ignore, self_collision, False)
+            if lin is None:  # no rows needed yet: the smallest distance only
+                if not jacobians_at_q:
+                    pin.computeJointJacobians(m, d, q)
+                    jacobians_at_q = True
+                clearance = checker.smallest_distance(d, ignore, activation, self_collision)
+            else:
+                dist = lin.pairs.dist
+                clearance = float(dist.min()) if len(dist) else np.inf
         hard_ok = score <= 1.0 and clearance >= -clearance_tol
         # with the gravity task, iterate on while it still progresses (gravity_tol per step)
         grav_done = not n_grav or grav_prev - grav_res < gravity_tol * grav_prev
@@ -479,6 +602,12 @@ def solve_ik(
         if it == max_iterations:
             message = f"iteration cap {max_iterations} reached"
             break
+        if frame_errors is not None:  # the contact rows, not needed when the loop stops
+            for k, (fid, fMt) in enumerate(frame_errors):
+                J = pin.getFrameJacobian(m, d, fid, pin.LOCAL)  # d still holds q's Jacobians
+                A[6 * k : 6 * k + 6] = pin.Jlog6(fMt.inverse()) @ J
+            if it == 0 and task_key:
+                _keep_tasks(checker, q, task_key, all_targets, A, n_task, b, pos_err, rot_err, com)
         # QP on the free coordinates
         Wa = A[:, free] * w_rows[:, None]
         wb = b * w_rows
@@ -492,6 +621,13 @@ def solve_ik(
         lb[6:] = np.maximum(lb[6:], lower - qa)
         ub[6:] = np.minimum(ub[6:], upper - qa)
         if check_collisions:
+            if not jacobians_at_q and (
+                lin is None or lin.rows is None or lin.rows[0] != (margin, collision_gain, pinned)
+            ):
+                pin.computeJointJacobians(m, d, q)  # the search and the rows read them
+                jacobians_at_q = True
+            if lin is None:
+                lin = _linearisation(checker, d, q, activation, ignore, self_collision)
             G, h = _rows(checker, d, lin, margin, collision_gain, pinned)
             G = G[:, free]
         else:

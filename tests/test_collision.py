@@ -270,3 +270,110 @@ def test_constraint_rows_equal_point_jacobians(talos):
             if is_self:
                 expect -= n @ checker._point_jacobian(d, b, p2, {})
             np.testing.assert_allclose(row, expect, rtol=0, atol=1e-12)
+
+
+def test_fast_pairs_with_ignored_limbs_and_no_self_pairs_equal_plain_calls(talos):
+    """With ignored limbs and without self pairs, pairs() keeps the order (environment
+    pairs shape-major, then self pairs) and the distances of plain coal.distance calls, the
+    ignored and self pairs left out; the bounds carried across the differently filtered
+    calls stay valid (no pair closer than the activation is missed)."""
+    m = talos.model
+    d = m.createData()
+    checker = CollisionChecker(talos, _bodies())
+    act = 0.1
+    ignore = {"right_hand": [0, 2], "left_foot": [1]}
+    distal = checker.shapes.distal
+    for seed in [s for s in range(8) for _ in range(2)]:
+        q = _perturbed(talos, seed, 0.6 if seed % 2 else 0.15)
+        pin.forwardKinematics(m, d, q)
+        ref = _reference_pairs(checker, d, act)
+        for limbs, with_self in ((ignore, True), ((), False), (ignore, False), ((), True)):
+            ours = [p[:4] for p in checker.pairs(d, limbs, act, with_self)]
+            expect = [
+                (a, b, s, dist)
+                for (a, b, s), (dist, *_) in ref.items()
+                if (with_self or not s)
+                and (s or not any(distal[lb][a] and b in idx for lb, idx in dict(limbs).items()))
+            ]
+            env = sorted(e for e in expect if not e[2])
+            assert [p for p in ours if not p[2]] == env, (seed, limbs, with_self)
+            assert sorted(p for p in ours if p[2]) == sorted(e for e in expect if e[2])
+            assert [p for p in ours if p[2]] == sorted(p for p in ours if p[2])
+            assert all(not p[2] for p in ours[: len(env)])
+
+
+def test_smallest_distance_equals_the_minimum_of_nearby(talos):
+    """smallest_distance() is nearby().dist.min() exactly (inf when no pair is closer than
+    the activation), with fewer GJK calls, whichever of the two ran before on the checker
+    (both share the distance bounds)."""
+    m = talos.model
+    d = m.createData()
+    fast, plain = CollisionChecker(talos, _bodies()), CollisionChecker(talos, _bodies())
+    ignore = {"right_hand": (0, 2)}
+    calls = [0, 0]
+    for seed in [s for s in range(10) for _ in range(2)]:
+        q = _perturbed(talos, seed, 0.6 if seed % 3 else 0.05)
+        pin.forwardKinematics(m, d, q)
+        for act in (0.1, 0.01, -0.02):
+            for with_self in (True, False):
+                n0 = fast.gjk_calls
+                got = fast.smallest_distance(d, ignore, act, with_self)
+                calls[0] += fast.gjk_calls - n0
+                n0 = plain.gjk_calls
+                dist = plain.nearby(d, ignore, act, with_self).dist
+                calls[1] += plain.gjk_calls - n0
+                assert got == (dist.min() if len(dist) else np.inf), (seed, act, with_self)
+                if seed % 2:  # the fast checker's bounds also moved by nearby
+                    fast.nearby(d, ignore, act, with_self)
+    assert calls[0] < 0.5 * calls[1], calls
+
+
+def test_centre_body_distances_bound_the_exact_environment_distances(talos):
+    """The environment lower bound (signed distance of a shape's bounding centre to the body,
+    minus the shape's radius) equals the bodies' own signed_distance at the centres and never
+    exceeds the exact coal distance, penetrations included."""
+    m = talos.model
+    d = m.createData()
+    bodies = (*_bodies(), Box([4.0, 4.0, 0.1], [0.0, 0.0, -0.05], name="ground"))
+    checker = CollisionChecker(talos, bodies)
+    s = checker.shapes
+    worst = -np.inf
+    for seed in range(10):
+        q = _perturbed(talos, seed, 0.6 if seed % 2 else 0.15)
+        pin.forwardKinematics(m, d, q)
+        _, c = checker._joint_frames(d)
+        sd = checker._centre_body_distances(c)
+        for k, b in enumerate(bodies):
+            np.testing.assert_allclose(sd[:, k], b.signed_distance(c)[0], rtol=0, atol=1e-12)
+        ref = _reference_pairs(checker, d, np.inf)
+        for (a, k, is_self), (dist, *_) in ref.items():
+            if not is_self:
+                worst = max(worst, sd[a, k] - s.radii[a] - dist)
+    assert worst <= 0.0, worst
+
+
+def test_small_steps_without_gap_refresh_find_every_close_pair(talos):
+    """Along small steps (an IK's iterates), where the bounding gaps are not recomputed at
+    every call (collision.GAP_REFRESH), pairs() still finds every pair closer than the
+    activation distance with the distances of plain coal.distance calls."""
+    from planner import collision
+
+    m = talos.model
+    d = m.createData()
+    checker = CollisionChecker(talos, _bodies())
+    q = _perturbed(talos, 3, 0.3)
+    rng = np.random.default_rng(7)
+    skipped = 0
+    for _ in range(40):
+        dq = rng.normal(scale=0.004, size=m.nv)
+        dq[6:][talos.locked] = 0.0
+        q = pin.integrate(m, q, dq)
+        pin.forwardKinematics(m, d, q)
+        before = checker._unrefreshed
+        ours = {p[:3]: p[3] for p in checker.pairs(d, activation=0.05)}
+        skipped += checker._unrefreshed > 0 and before < collision.GAP_REFRESH
+        ref = _reference_pairs(checker, d, 0.05)
+        assert set(ours) == set(ref)
+        for key, (dist, *_) in ref.items():
+            assert abs(ours[key] - dist) <= 1e-9
+    assert skipped > 10, skipped
