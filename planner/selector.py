@@ -19,6 +19,20 @@ motion sequencer (:mod:`planner.sequencer`) tries them in that order. Two implem
   backtrack), see :func:`brlv_wrenches`. ``a`` is dimensionless in its force part and [m] in
   its moment part, exactly as in the paper.
 
+  An optional fourth term, off by default (``arm_alignment = 0``), is not in the paper::
+
+      L += delta e,   e = n^T (x_root - x_new) / |x_root - x_new|   (hands only; 0 for feet)
+
+  ``x_root``: the limb's first joint (the shoulder) at the current state [m], world. ``e`` is
+  the cosine between the hold's normal and the hold-to-shoulder direction [-]. A Talos hand
+  pushes along its contact normal only (the wrist joints hold 2-5 N m, 11-24 N of tangential
+  force 0.19 m from the wrist), so a hand's force on the robot lies along ``n``; when that line
+  passes near the shoulder (``e`` near 1) the arm carries it mostly in compression, with
+  little shoulder torque, and for holds below the shoulder ``n`` then points up and the hand
+  carries weight. Eq. 8's ``a`` looks at the load of the current stance only (both feet on
+  the floor while the hands are placed), so it cannot see that the next foot's remove needs
+  the hands to carry weight.
+
 * :class:`SeededSelector`: the first choice of another selector (e.g. a learned policy),
   then the remaining candidates in a fallback selector's order (DESIGN section 4, ``seed``
   mode). A policy used in ``replace`` mode is simply a :class:`ContactSelector` itself.
@@ -101,6 +115,8 @@ class RankedCandidate:
         b: progress ``d^T (x_new - x_now)`` [m].
         c: reachability ``-|x_new - x_now|`` [m].
         rejected: why the filters rejected it, ``None`` if accepted.
+        e: arm alignment ``n^T (x_root - x_new) / |x_root - x_new|`` [-] (hands; 0 for feet),
+            weighted by :attr:`GreedySelector.arm_alignment` in ``score``.
     """
 
     candidate: CandidateLike = field(repr=False)
@@ -109,6 +125,7 @@ class RankedCandidate:
     b: float
     c: float
     rejected: str | None = None
+    e: float = 0.0
 
     @property
     def name(self) -> str:
@@ -219,6 +236,8 @@ class GreedySelector:
             limb's current position along ``d``).
         moment_reference: ``"origin"`` (the paper's G, moments about the world origin) or
             ``"com"`` (moments about the state's CoM, as the authors' ``(x - c) x n``).
+        arm_alignment: gain ``delta`` of the arm-alignment term ``e`` (module docstring; not
+            in the paper) [-]; 0 (default): Eq. 8 unchanged.
     """
 
     alpha: float = 1.4
@@ -229,6 +248,7 @@ class GreedySelector:
     knee_margin: float = 0.0
     behind_tolerance: float = 0.0
     moment_reference: str = "origin"
+    arm_alignment: float = 0.0
 
     def __post_init__(self):
         if self.moment_reference not in ("origin", "com"):
@@ -269,6 +289,10 @@ class GreedySelector:
             a = float(n @ W[:3] + np.cross(x - point, n) @ W[3:])
             b = float(d @ (x - x_now))
             c = -float(np.linalg.norm(x - x_now))
+            e = 0.0
+            if lb.kind == "hand":
+                u = first - x
+                e = float(n @ u / max(np.linalg.norm(u), 1e-9))
             reason = None
             if cand.name in context.excluded:
                 reason = "already tried"
@@ -284,8 +308,8 @@ class GreedySelector:
                 reason = "above the knee"
             elif b < -self.behind_tolerance:
                 reason = "behind along the target direction"
-            score = a + self.alpha * b + self.beta * c
-            out.append(RankedCandidate(cand, score, a, b, c, reason))
+            score = a + self.alpha * b + self.beta * c + self.arm_alignment * e
+            out.append(RankedCandidate(cand, score, a, b, c, reason, e))
         return out
 
     def rank(

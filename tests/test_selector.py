@@ -96,6 +96,30 @@ def test_a_is_the_grasp_matrix_projection_and_flips_with_the_normal(talos, stand
     assert rb.score < ra.score
 
 
+def test_arm_alignment_is_the_cosine_to_the_shoulder_and_off_by_default(talos, standing):
+    """e = n^T (x_root - x_new) / |x_root - x_new| for hands (0 for feet); L gains delta e."""
+    state, _ = standing
+    model, data = talos.model, talos.model.createData()
+    pin.forwardKinematics(model, data, state.q)
+    root = data.oMi[model.getJointId(talos.limb("right_hand").own_joints[0])].translation
+    x = root + np.array([0.4, 0.0, -0.3])  # 0.5 m from the shoulder, 3-4-5 triangle
+    up = Cand("up", x, _rot([-0.6, 0.0, 0.8]))  # e = (0.6 * 0.4 + 0.8 * 0.3) / 0.5 = 0.96
+    front = Cand("front", x, _rot([-1.0, 0.0, 0.0]))  # e = 0.4 / 0.5 = 0.8
+    down = Cand("down", x, _rot([0.0, 0.0, -1.0]))  # e = -0.3 / 0.5 = -0.6
+    off = GreedySelector(alpha=1.5, beta=10.0)
+    on = replace(off, arm_alignment=5.0)
+    r_off = off.evaluate(state, "right_hand", [up, front, down], _ctx(talos))
+    r_on = on.evaluate(state, "right_hand", [up, front, down], _ctx(talos))
+    for r0, r1, e in zip(r_off, r_on, (0.96, 0.8, -0.6), strict=True):
+        assert r1.e == pytest.approx(e, abs=1e-12) and r0.e == pytest.approx(e, abs=1e-12)
+        assert r0.score == pytest.approx(r0.a + 1.5 * r0.b + 10.0 * r0.c, abs=1e-12)
+        assert r1.score == pytest.approx(r0.score + 5.0 * e, abs=1e-12)
+    foot_x = limb_position(talos, state.q, "right_foot") + np.array([0.2, 0.0, 0.1])
+    (rf,) = on.evaluate(state, "right_foot", [Cand("f", foot_x, _rot([0, 0, 1]))], _ctx(talos))
+    assert rf.e == 0.0
+    assert rf.score == pytest.approx(rf.a + 1.5 * rf.b + 10.0 * rf.c, abs=1e-12)
+
+
 def test_brlv_wrenches_match_the_com_step(talos, standing):
     """com_step (Eq. 6-7) equals gain * (-W_ny, W_nx) of G(-F_BRLV) about the CoM."""
     state, sol = standing
