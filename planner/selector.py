@@ -31,7 +31,8 @@ motion sequencer (:mod:`planner.sequencer`) tries them in that order. Two implem
   little shoulder torque, and for holds below the shoulder ``n`` then points up and the hand
   carries weight. Eq. 8's ``a`` looks at the load of the current stance only (both feet on
   the floor while the hands are placed), so it cannot see that the next foot's remove needs
-  the hands to carry weight.
+  the hands to carry weight. Measured on rock walls 0-19 (paper gains, 120 s): with
+  ``delta = 5`` the first foot moves on 14 walls (5 with 0); no wall gets a second foot.
 
 * :class:`SeededSelector`: the first choice of another selector (e.g. a learned policy),
   then the remaining candidates in a fallback selector's order (DESIGN section 4, ``seed``
