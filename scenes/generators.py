@@ -498,7 +498,8 @@ def _rock_foothold(
     rotation: np.ndarray,
     face_axes: np.ndarray,
     half: float,
-    wall_x: float,
+    wall_point: np.ndarray,
+    wall_normal: np.ndarray,
     foot: tuple[float, float, float, float],
     clearance: float,
     max_half: float,
@@ -506,9 +507,10 @@ def _rock_foothold(
     """Where a foot stands on a rock face: sole centre set back from the wall, supported area.
 
     The sole centre is moved from the face centre, in the face plane and away from the wall
-    (world -x projected on the face), just enough for the foot's box (``foot``: toe length
-    ahead of the sole centre, heel length behind it, half width, height [m], in the contact
-    frame ``rotation``) to stay ``clearance`` [m] in front of the wall plane ``x = wall_x``;
+    (``-wall_normal`` projected on the face), just enough for the foot's box (``foot``: toe
+    length ahead of the sole centre, heel length behind it, half width, height [m], in the
+    contact frame ``rotation``) to stay ``clearance`` [m] in front of the wall plane (through
+    ``wall_point`` [m], world, with unit normal ``wall_normal`` pointing into the wall);
     on a tilted face the foot tilts with it, so every corner of the box counts. The CoP region
     (Eq. 3) is the paper's ``max_half`` square clipped to what the sole and the face share:
     the largest rectangle with half sizes ``min(l, max_half, sole half length)`` x
@@ -520,6 +522,8 @@ def _rock_foothold(
             direction), shape (3, 3).
         face_axes: the face's two in-plane cube axes, world, shape (2, 3).
         half: half edge of the (square) face [m].
+        wall_point, wall_normal: the wall plane, world, shape (3,) each (vertical wall at
+            ``x = d``: ``(d, 0, 0)`` and ``(1, 0, 0)``).
 
     Returns:
         ``(offset, l_x, l_y)``: the sole centre's offset from ``centre`` along contact x, y
@@ -527,15 +531,17 @@ def _rock_foothold(
     """
     toe, heel, half_w, height = foot
     n = rotation[:, 2]
-    away = -_EX + n[0] * n  # world -x projected on the face
+    m = np.asarray(wall_normal, float)
+    away = -m + (m @ n) * n  # away from the wall, projected on the face
     if np.linalg.norm(away) < 1e-6:
         return None  # the face looks straight at (or away from) the wall
     away /= np.linalg.norm(away)
     box = np.array(
         [[x, y, z] for x in (toe, -heel) for y in (-half_w, half_w) for z in (0, height)]
     )
-    front = centre[0] + float(np.max(box @ rotation[0]))  # foremost x with the sole centred
-    shift = max(0.0, (front - (wall_x - clearance)) / -away[0])
+    # foremost corner along the wall normal with the sole centred (the wall plane at m^T p_w)
+    front = float(centre @ m + np.max(box @ (rotation.T @ m)))
+    shift = max(0.0, (front - (float(wall_point @ m) - clearance)) / -float(away @ m))
     offset = shift * (rotation[:, :2].T @ away)  # in contact x, y
     lx_max, ly_max = min(toe, heel, max_half), min(half_w, max_half)
     for l_try in np.linspace(max_half, 0.0, 41)[:-1]:
@@ -576,6 +582,7 @@ def rock_wall(
     foothold_protrusion: tuple[float, float] = (0.92, 0.97),
     foothold_redraws: int = 20,
     foothold_space: tuple[float, float, float] = (0.3, 0.15, 0.7),
+    lean_deg: float = 0.0,
 ) -> Scene:
     """The paper's random rock wall (Fig. 10): 150 cubes of 0.10-0.20 m on a 1.5 x 3.0 m wall.
 
@@ -625,6 +632,20 @@ def rock_wall(
     lowest footholds (1-16 with the former 0.45 m x 0.10 m over 0.9 m). The random rocks
     redrawn out of that space bury more of each other's faces: seed 0 has 245 candidates
     (156 hand) instead of 330 (208).
+
+    ``lean_deg`` (default 0: vertical) leans the wall with its rocks back, top away from the
+    robot, by that angle [deg] about its base line (``x = wall_distance``, ``z = 0``): a slab
+    of ``90 - lean_deg`` deg (negative: an overhang). The rocks are placed as on the vertical
+    wall, then the wall is rotated; the footholds keep their orientation (a route setter sets
+    them level), the random rocks turn with the wall. The toe clearance and ``max_into_wall``
+    are measured against the leaned wall plane. The paper states no angle for its wall ("a
+    steeper surface" than the ladders); 0 keeps it vertical. Why lean: a sole on a foothold
+    is >= 0.13 m from a vertical wall (toes clear by 2 cm), so a one-foot stance there needs
+    the CoM near the wall, where the torso meets the rocks; the remove of the floor foot
+    failed with the CoM 0.2 m behind the foothold (seeds 0-3). Measured on walls 0-19 (paper
+    gains, 120 s): at 20 deg the first foot moves on 10 walls (5 vertical); with the
+    selector's ``arm_alignment`` 5, on 13 (14 vertical) and both feet leave the floor on one
+    (seed 4, CoM +0.27 m; never on the vertical wall); no wall is climbed.
     """
     if seed is None:
         seed = int(np.random.SeedSequence().entropy % (2**63))
@@ -638,6 +659,17 @@ def rock_wall(
     if not 0 < lo <= hi or not math.isfinite(hi):
         raise InvalidInput("size_range", size_range, "must satisfy 0 < min <= max")
     width, height = _positive("width", width), _positive("height", height)
+    lean = math.radians(float(lean_deg))
+    if not math.isfinite(lean) or abs(lean_deg) >= 60.0:
+        raise InvalidInput("lean_deg", lean_deg, "must be finite and within (-60, 60) deg")
+    R_lean = rotation_about("y", lean)  # vertical wall frame -> world
+    base = np.array([wall_distance, 0.0, 0.0])  # a point of the wall's base line
+    wall_normal = R_lean @ _EX  # into the wall
+
+    def leaned(p) -> np.ndarray:
+        p = np.asarray(p, float)
+        return base + R_lean @ (p - base) if lean else p
+
     if hi >= min(width, height - min_rock_height):
         raise InvalidInput("size_range", size_range, "rocks must fit on the wall")
     rng = np.random.default_rng(seed)
@@ -676,7 +708,8 @@ def rock_wall(
     b.body(
         Box(
             size=(wall_thickness, width, height),
-            position=(wall_distance + wall_thickness / 2, 0.0, height / 2),
+            position=leaned((wall_distance + wall_thickness / 2, 0.0, height / 2)),
+            rotation=R_lean if lean else np.eye(3),
             name="wall",
         )
     )
@@ -710,7 +743,8 @@ def rock_wall(
             keep_out.append(
                 (lo, np.array([wall_distance, y + foothold_space[1], top + foothold_space[2]]))
             )
-        b.body(Box(size=(s, s, s), position=(x, y, z), rotation=R, name=f"rock{i}"))
+        R_world = R if i < k or not lean else R_lean @ R  # footholds stay level
+        b.body(Box(size=(s, s, s), position=leaned((x, y, z)), rotation=R_world, name=f"rock{i}"))
 
     # faces: centre, normal, label per rock
     for i in range(n_rocks):
@@ -719,7 +753,7 @@ def rock_wall(
         h = cube.size[0] / 2
         normals = np.vstack([cube.rotation.T, -cube.rotation.T])[[0, 3, 1, 4, 2, 5]]
         centres = cube.position + h * normals
-        keep = normals[:, 0] <= max_into_wall
+        keep = normals @ wall_normal <= max_into_wall
         for j, other in enumerate(b.bodies):
             if j == bi or not keep.any():
                 continue
@@ -735,7 +769,15 @@ def rock_wall(
             b.add(f"{name}/hand", "rock", hands, centres[f], R, (h, h), rock_hands, bi)
             axes = np.delete(cube.rotation.T, f // 2, axis=0)  # the face's in-plane cube axes
             hold = _rock_foothold(
-                centres[f], R, axes, h, wall_distance, foot_box, toe_clearance, contact_half_size
+                centres[f],
+                R,
+                axes,
+                h,
+                base,
+                wall_normal,
+                foot_box,
+                toe_clearance,
+                contact_half_size,
             )
             if hold is None or min(hold[1:]) < min_foot_support:
                 continue

@@ -30,6 +30,7 @@ params:
   foothold_protrusion: [0.92, 0.97]
   foothold_redraws: 20
   foothold_space: [0.3, 0.15, 0.7]
+  lean_deg: 0.0
 planner: {alpha: 1.5, beta: 10.0, gamma: 1.0, torque_scale: 0.7}
 target_direction: [0.0, 0.0, 1.0]
 goal: {height: 1.5}
