@@ -267,6 +267,7 @@ def plan_main(argv=None) -> int:
     )
     ap.add_argument("--max-time", type=float, default=300.0, help="planning budget [s]")
     ap.add_argument("--max-backtracks", type=int, default=50)
+    ap.add_argument("--max-states", type=int, default=300, help="states generated (budget)")
     ap.add_argument("--out", type=Path, default=Path("out/plan"))
     ap.add_argument("--no-pictures", action="store_true", help="skip the PyBullet renders")
     ap.add_argument(
@@ -281,6 +282,11 @@ def plan_main(argv=None) -> int:
         action="store_true",
         help="remove states keep the limb on its contact, unloaded (SequencerConfig)",
     )
+    ap.add_argument(
+        "--no-lift-off-check",
+        action="store_true",
+        help="accept lifted removes without a static lift-off (SequencerConfig.lift_off_check)",
+    )
     ap.add_argument("--execute", action="store_true", help="execute the plan in PyBullet")
     args = ap.parse_args(argv)
     console = Console(width=110)
@@ -294,7 +300,9 @@ def plan_main(argv=None) -> int:
         cfg = SequencerConfig(
             max_time=args.max_time,
             max_backtracks=args.max_backtracks,
+            max_states=args.max_states,
             remove_touching=args.remove_touching,
+            lift_off_check=not args.no_lift_off_check,
         )
         with console.status(f"planning {args.scene} with {args.robot} (tau x {ts})..."):
             result = plan(scene, robot, config=cfg)

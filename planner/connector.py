@@ -670,6 +670,8 @@ def lift_off(
     fractions: Sequence[float] = tuple(np.linspace(0.0, 1.0, 11)),
     ik_iterations: int = 100,
     solver: str = "daqp",
+    q_init: np.ndarray | None = None,
+    contact_tol: tuple[float, float] = (1e-3, 1e-2),
 ) -> LiftOff:
     """Can the limb removed from ``start`` to ``end`` leave its contact statically?
 
@@ -683,7 +685,22 @@ def lift_off(
     needs the standing knee at 1.6-2.3 ``tau_max`` (1.13-1.6 x the instantaneous limit) at
     every fraction, also with the CoM raised; leaving step 1 with the other foot on step 3
     has no wrenches within the contact limits at any fraction. Such a remove key pose has no
-    feasible motion to it, whatever the timing.
+    feasible motion to it, whatever the timing. A fraction whose IK leaves a contact more
+    than ``contact_tol`` off counts as ``inf`` (no such posture found); the CoM need not be
+    met (the wrench QP is solved at the posture found; as in :func:`connect`, whose IK
+    samples keep the best effort).
+
+    :func:`connect` releases such a limb at ``release`` with the CoM at ``end``'s: its
+    lift-off posture is the one at fraction 1 (the sequencer checks that one,
+    ``SequencerConfig.lift_off_check``).
+
+    Args:
+        fractions: where on the line between the key poses' horizontal CoMs to look [-].
+        ik_iterations: iteration cap of each IK.
+        solver: QP solver of the wrench QP.
+        q_init: the first IK's seed (nq,) (default ``start.q``; later ones are
+            warm-started by the previous fraction's posture).
+        contact_tol: largest contact position [m] and rotation [rad] error of a posture.
 
     Raises:
         InvalidInput: ``start`` and ``end`` are not a remove (one contact of ``start``
@@ -699,7 +716,7 @@ def lift_off(
     fast = instantaneous_robot(robot)
     z = np.zeros(robot.model.nv)
     c0, c1 = np.asarray(start.com, float), np.asarray(end.com, float)
-    q = np.asarray(start.q)
+    q = np.asarray(start.q if q_init is None else q_init)
     best = (np.inf, np.nan, "", None)
     peaks = []
     for f in fractions:
@@ -709,6 +726,9 @@ def lift_off(
                 max_iterations=ik_iterations, damping=1e-3,
             )  # fmt: skip
             q = np.asarray(ik.q)
+            pos, rot = np.max(list(ik.contact_errors.values()), axis=0)
+            if not ik.converged and (pos > contact_tol[0] or rot > contact_tol[1]):
+                raise PlannerError("the IK does not hold the contacts at this fraction")
             sol = dynamic_wrenches(fast, q, z, z, contacts, solver, wrench_bounds=bounds)
         except (InfeasibleStance, PlannerError):
             peaks.append(np.inf)

@@ -7,7 +7,9 @@ order (default :data:`planner.robot.LIMBS`: right hand, left hand, right foot, l
 
 1. ``remove``: Algorithm 1 on the current contacts without ``l``'s contact (if ``l`` has no
    contact, the current state relabelled). If it fails, the sequencer backtracks to the
-   previous transition's reach and reselects with the failure BRLV.
+   previous transition's reach and reselects with the failure BRLV. A remove state with the
+   limb lifted off its contact is kept only if the limb can leave the contact statically on
+   the way there (``lift_off_check``; else the touching remove, else a failed remove).
 2. ``reach``: the selector (:mod:`planner.selector`) ranks ``l``'s candidates from the remove
    state. For each, in order: the IK moves the remove posture to put ``l`` on the candidate
    (CoM kept horizontally, supports kept), while the wrench QP is solved on the supports only,
@@ -47,6 +49,7 @@ import numpy as np
 import pinocchio as pin
 
 from planner.brlv import compute_brlv
+from planner.connector import lift_off
 from planner.contact import ContactState, contact_from_candidate
 from planner.exceptions import InfeasibleStance, InvalidInput, PlannerError
 from planner.ik import solve_ik
@@ -108,6 +111,16 @@ class SequencerConfig:
             climbs (31 states, 19 backtracks), but the step ladder stops at the left foot's
             remove from the floor (at 0.6 x no static lift-off exists; at 1.0 x its reach
             ends at max |BRLV| 1.075).
+        lift_off_check: a lifted remove state is accepted only if its lift-off posture
+            exists: the limb touching its contact with zero wrench, the CoM horizontally at
+            the remove state's, within the instantaneous limits (:func:`planner.connector.
+            lift_off` at fraction 1, the posture :func:`~planner.connector.connect` passes
+            when it releases the limb). Otherwise the touching remove (as
+            ``remove_touching``) is the remove state if feasible, else the remove fails.
+            Measured on the 0.6 step-ladder plan without it: the right foot's remove from
+            step 1 had no lift-off posture within the contact limits (the lifted state's CoM
+            16 cm forward and 31 cm up), the left foot's from the floor needed 1.58 x the
+            instantaneous limit, and neither executed.
     """
 
     optimizer: OptimizerConfig = field(default_factory=lambda: OptimizerConfig(max_iterations=20))
@@ -130,6 +143,7 @@ class SequencerConfig:
     torque_iterations: int = 80
     approach_clearance: float = 0.1
     remove_touching: bool = False
+    lift_off_check: bool = True
 
 
 def sequencer_config_from_dict(data: dict) -> SequencerConfig:
@@ -303,6 +317,7 @@ class _Sequencer:
         self.com0: np.ndarray | None = None
         self.last_failure: RobotState | None = None
         self.last_reason = ""
+        self.last_lift_off = None
         self.deepest: list[_Frame] = []
         self.session = None  # the PlannerSession driving this search (selection context)
 
@@ -385,7 +400,36 @@ class _Sequencer:
         lifted = replace(c, position=c.position + self.cfg.approach_distance * c.normal)
         q = self._ik(_sorted([*supports, lifted]), current.com, current.q, self.bodies)
         q = current.q if q is None else q
-        return self.optimize(supports, q, current.com, "remove", limb), True
+        state = self.optimize(supports, q, current.com, "remove", limb)
+        if state is None or not self.cfg.lift_off_check or self.lifts_off(current, state):
+            return state, True
+        peak = self.last_lift_off.peak
+        touching = self.optimize(supports, current.q, current.com, "remove", limb, (c,))
+        if touching is None:
+            self.last_failure = None
+            self.last_reason = (
+                f"no static lift-off (peak {peak:.2f} x the instantaneous limit at the lifted "
+                f"remove's CoM; touching remove: {self.last_reason})"
+            )
+        return touching, True
+
+    def lifts_off(self, current: RobotState, remove: RobotState) -> bool:
+        """Has the limb released from ``current`` to ``remove`` a static lift-off posture at
+        ``remove``'s CoM (``SequencerConfig.lift_off_check``)? The IK walks there from
+        ``current`` in quarters of the CoM's way; the result is kept in ``last_lift_off``
+        (its ``peak``: the one at ``remove``'s CoM)."""
+        self.ik_calls += 4
+        lo = lift_off(
+            self.robot,
+            current,
+            remove,
+            self.bodies,
+            fractions=(0.25, 0.5, 0.75, 1.0),
+            ik_iterations=self.cfg.ik_max_iterations,
+            solver=self.cfg.optimizer.solver,
+        )
+        self.last_lift_off = replace(lo, peak=lo.peaks[-1], fraction=1.0)
+        return self.last_lift_off.feasible
 
     def _ik(self, contacts, com, q, bodies):
         self.ik_calls += 1

@@ -241,11 +241,14 @@ def test_released_foot_is_held_while_loaded_then_lifts_to_its_end_pose():
 
 @cache
 def step_ladder_06_plan():
-    """The step-ladder plan at torque scale 0.6 (as ``brlv-plan --torque-scale 0.6``):
-    22 key poses, two treads."""
+    """The step-ladder plan at torque scale 0.6 without the sequencer's lift-off check
+    (``lift_off_check=False``, the plan ``brlv-plan --torque-scale 0.6`` returned before it):
+    22 key poses, two treads, two foot removes without a static lift-off. With the check,
+    the search is exhausted at 0.6 (tests/test_lift_off_check.py)."""
     scene = make_scene("step_ladder")
     robot = load_robot("talos", 0.6)
-    res = plan(scene, robot, config=SequencerConfig(max_backtracks=50))
+    cfg = SequencerConfig(max_backtracks=50, lift_off_check=False)
+    res = plan(scene, robot, config=cfg)
     assert res.success, res.reason
     return scene, robot, res.plan.states
 

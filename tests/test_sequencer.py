@@ -156,10 +156,15 @@ def climb_run() -> tuple[Scene, PlanResult]:
     reaching arm's torque limits (rails at 0.95-1.35 m: shoulder roll / elbow at 1.2-1.7 x
     after the torque IK); after the right hand's rail_right/4 every left-hand candidate
     above the free hand is at 1.36-1.80 x or has no posture, so the search stops there.
+
+    Without the lift-off check (``lift_off_check=False``): with it, at 0.6 the search is
+    exhausted (30 backtracks) at the left foot's remove from the floor, which has no static
+    lift-off (tests/test_lift_off_check.py).
     """
     scene = make_scene("step_ladder")
     robot = load_robot("talos", 0.6)
-    return scene, plan(scene, robot, config=SequencerConfig(max_time=120.0))
+    cfg = SequencerConfig(max_time=120.0, lift_off_check=False)
+    return scene, plan(scene, robot, config=cfg)
 
 
 def test_step_ladder_climbs_two_treads(climb_run):
