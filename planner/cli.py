@@ -292,6 +292,12 @@ def plan_main(argv=None) -> int:
     console = Console(width=110)
     try:
         params = _scene_params(args.scene_param)
+        for flag, value in (
+            ("--max-states", args.max_states),
+            ("--max-backtracks", args.max_backtracks),
+        ):
+            if value < 1:
+                raise InvalidInput(flag, value, "must be at least 1")
         if args.seed is not None:
             params["seed"] = args.seed
         scene = make_scene(args.scene, **params)

@@ -106,3 +106,30 @@ def test_plan_command_bad_input(tmp_path):
         text=True,
     )
     assert r.returncode == 2 and "step_ladder" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_plan_command_budgets_and_lift_off_check(tmp_path, capsys, monkeypatch):
+    """--max-states bounds the search (the budget is named in the summary); a budget below 1
+    exits 2 naming the flag; --no-lift-off-check reaches the sequencer's config."""
+    import planner.sequencer
+    from planner.cli import plan_main
+    from planner.exceptions import PlannerError
+
+    base = ["--scene", "step_ladder", "--torque-scale", "1.0", "--no-pictures"]
+    code = plan_main([*base, "--max-states", "4", "--out", str(tmp_path)])
+    out = capsys.readouterr().out
+    assert code == 1 and "state budget of 4" in out
+    assert plan_main([*base, "--max-states", "0", "--out", str(tmp_path)]) == 2
+    assert "--max-states" in capsys.readouterr().err
+    assert plan_main([*base, "--max-backtracks", "0", "--out", str(tmp_path)]) == 2
+    assert "--max-backtracks" in capsys.readouterr().err
+    seen = []
+
+    def fake_plan(scene, robot, config):
+        seen.append(config)
+        raise PlannerError("stop here")
+
+    monkeypatch.setattr(planner.sequencer, "plan", fake_plan)
+    assert plan_main([*base, "--out", str(tmp_path)]) == 2
+    assert plan_main([*base, "--no-lift-off-check", "--out", str(tmp_path)]) == 2
+    assert [c.lift_off_check for c in seen] == [True, False]
