@@ -49,6 +49,12 @@ velocity motors disabled (``VELOCITY_CONTROL`` with zero force) and the torques 
   horizontal force is bounded by friction. On the step ladder at torque scale 0.6 the
   hand-supported stances need 73-92 % of the feet's friction (``mu`` 0.3), and the foot-only
   impedance made a foot slip 0.25-0.4 m within 0.3 s (segments 12 and 17, which pass now).
+  The hands' share is scaled down, as a whole, so that its torques stay within what each
+  joint has left under the instantaneous limit after the feedforward (``balance_headroom``):
+  a single grasp cannot produce the full horizontal force (step ladder at torque scale 1.0,
+  a right-hand swing holding on the left hand alone: 1 cm of CoM error asked 2.45 x the
+  left wrist's limit, the arm saturated at once and the robot fell at 1.2 s; scaled, the
+  swing executes). Handing the rest to the feet instead made it fall sooner (0.35 s).
 
 Contacts:
 
@@ -135,6 +141,9 @@ class ExecutorConfig:
         balance_hands: with a loaded grasp, the hands realise the impedance's horizontal
             force and the feet only its vertical one (module docstring); ``False``: the feet
             realise all of it.
+        balance_headroom: the hands' share is scaled down to what their joints have left
+            under the instantaneous limit after the feedforward (:class:`ComBalance`
+            ``headroom``).
         torsional_friction: the feet get the TFM limits' ``mu_z`` as PyBullet's spinning
             friction (module docstring); ``False``: none (PyBullet's default).
     """
@@ -155,6 +164,7 @@ class ExecutorConfig:
     grasp_approach: float = 0.08
     balance_omega: float = 10.0
     balance_hands: bool = True
+    balance_headroom: bool = True
     torsional_friction: bool = True
 
 
@@ -253,13 +263,27 @@ class ComBalance:
         traj: the trajectory; its foot contacts share ``f`` in proportion to their planned
             normal forces (a sample without loaded feet gets ``H_i = 0``).
         omega: natural frequency ``omega_b`` [rad/s] of the impedance.
+        hands: loaded grasps take the horizontal part of ``f`` (``ExecutorConfig.
+            balance_hands``).
+        headroom: per sample, the torque [N m] each joint has left for the impedance,
+            shape (N, nu) (the executor: ``tau_inst - |tau_ff|``); ``None``: unlimited. The
+            hands' horizontal share is scaled down so that its torques stay within it
+            (module docstring).
 
     Attributes:
-        H: per sample, joint torques per unit force at the CoM [N m / N], shape (N, nu, 3).
+        H: per sample, joint torques per unit force at the CoM [N m / N], shape (N, nu, 3),
+            with the hands' full share.
         com, vcom: planned CoM position [m] and velocity [m/s], world, shape (N, 3).
     """
 
-    def __init__(self, robot: Robot, traj: Trajectory, omega: float, hands: bool = True):
+    def __init__(
+        self,
+        robot: Robot,
+        traj: Trajectory,
+        omega: float,
+        hands: bool = True,
+        headroom: np.ndarray | None = None,
+    ):
         m = robot.model
         self.model, self.data = m, m.createData()
         self.mass, self.omega = robot.mass, omega
@@ -268,6 +292,8 @@ class ComBalance:
         grasps = [k for k, kd in enumerate(kind) if kd == "hand"] if hands else []
         n = len(traj.times)
         self.H = np.zeros((n, m.nv - 6, 3))
+        self.H_hands = np.zeros((n, m.nv - 6, 3))  # the hands' part of H
+        self.headroom = None if headroom is None else np.maximum(np.asarray(headroom), 0.0)
         self.com = np.zeros((n, 3))
         self.vcom = np.zeros((n, 3))
         W = np.nan_to_num(np.asarray(traj.wrenches))
@@ -290,11 +316,13 @@ class ComBalance:
             shares = []
             if total > 0:
                 P = z if held > 0 else np.eye(3)
-                shares += [(k, fk / total, P) for k, fk in zip(feet, fz[i], strict=True)]
+                shares += [(k, fk / total, P, self.H) for k, fk in zip(feet, fz[i], strict=True)]
             if held > 0:
                 P = xy if total > 0 else np.eye(3)
-                shares += [(k, fk / held, P) for k, fk in zip(grasps, fh[i], strict=True)]
-            for k, weight, P in shares:
+                shares += [
+                    (k, fk / held, P, self.H_hands) for k, fk in zip(grasps, fh[i], strict=True)
+                ]
+            for k, weight, P, out in shares:
                 fid = robot.limb(traj.contacts[k].limb).frame_id
                 J = pin.getFrameJacobian(m, data, fid, pin.LOCAL_WORLD_ALIGNED)
                 # wrench at the contact point [N, N m], world axes, of a force P f at the CoM
@@ -302,14 +330,21 @@ class ComBalance:
                 if kind[k] == "hand":  # a pure force at the grasp (module docstring)
                     arm = np.zeros(3)
                 A = np.vstack([np.eye(3), pin.skew(arm)])
-                self.H[i] -= weight * J[:, 6:].T @ A @ P
+                out[i] -= weight * J[:, 6:].T @ A @ P
+        self.H += self.H_hands
 
     def torques(self, q: np.ndarray, v: np.ndarray, i: int) -> np.ndarray:
         """Joint torques [N m] (nu,) pulling the CoM of state ``q``, ``v`` to sample ``i``'s."""
         c = pin.centerOfMass(self.model, self.data, q, v)
         w = self.omega
         f = self.mass * (w**2 * (self.com[i] - c) + 2.0 * w * (self.vcom[i] - self.data.vcom[0]))
-        return self.H[i] @ f
+        if self.headroom is None:
+            return self.H[i] @ f
+        hands = self.H_hands[i] @ f
+        need = np.abs(hands)
+        big = need > 1e-9
+        s = min(1.0, float(np.min(self.headroom[i][big] / need[big], initial=np.inf)))
+        return (self.H[i] - self.H_hands[i]) @ f + s * hands
 
 
 def _quat_angle(R_a: np.ndarray, R_b: np.ndarray) -> float:
@@ -542,11 +577,14 @@ class Executor:
         kd = 2.0 * inertia * cfg.omega
         tau_max = instantaneous_robot(robot).tau_max  # the motors: tau_max / 0.7 (connector)
         balance = None
-        if cfg.balance_omega > 0:
-            balance = ComBalance(robot, traj, cfg.balance_omega, hands=cfg.balance_hands)
         tau_ff = np.nan_to_num(traj.tau) if cfg.feedforward else np.zeros_like(traj.tau)
         if cfg.feedforward:  # the URDF's viscous joint damping, which PyBullet simulates
             tau_ff = tau_ff + robot.model.damping[6:] * np.asarray(traj.dq[:, 6:])
+        if cfg.balance_omega > 0:
+            headroom = tau_max - np.abs(tau_ff) if cfg.balance_headroom else None
+            balance = ComBalance(
+                robot, traj, cfg.balance_omega, hands=cfg.balance_hands, headroom=headroom
+            )
         dt = cfg.timestep
         n_settle = round(cfg.settle / dt)
         n_motion = round(traj.duration / dt)

@@ -233,3 +233,31 @@ def test_one_hand_stance_stands_with_the_feet_torsional_friction():
     assert max(rep.max_slip.values()) < 0.02
     free = execute(robot, traj, scene.bodies, ExecutorConfig(torsional_friction=False))
     assert free.fall
+
+
+def test_com_balance_scales_the_hands_share_to_the_joints_headroom():
+    """With a joint torque headroom (the executor: ``tau_inst - |tau_ff|``), the hands' part
+    of the CoM impedance is scaled down so that no joint exceeds it, the feet's part is
+    unchanged; without the headroom the same CoM error asks more of the arms (a single
+    grasp of the 1.0 step-ladder plan: 2.45 x the wrist's limit per cm, and a fall)."""
+    _, robot, states = climb_step_key_poses()
+    traj = hold_trajectory(robot, states[0], 0.1)
+    headroom = np.full(np.shape(traj.tau), 5.0)  # [N m]
+    free = ComBalance(robot, traj, 10.0)
+    capped = ComBalance(robot, traj, 10.0, headroom=headroom)
+    m = robot.model
+    q = np.array(traj.q[0])
+    q[1] += 0.02  # the base, hence the CoM, 2 cm to the side of the planned one
+    v = np.zeros(m.nv)
+    c = pin.centerOfMass(m, m.createData(), q)
+    f = robot.mass * (100.0 * (capped.com[0] - c) + 20.0 * capped.vcom[0])
+    feet = (free.H[0] - free.H_hands[0]) @ f
+    hands_free = free.torques(q, v, 0) - feet
+    hands_capped = capped.torques(q, v, 0) - feet
+    np.testing.assert_allclose(hands_free, free.H_hands[0] @ f, atol=1e-9)
+    assert np.abs(hands_free).max() > 5.0 + 1.0
+    assert np.abs(hands_capped).max() <= 5.0 + 1e-9
+    # scaled, not clipped: the same direction
+    s = hands_capped @ hands_free / (hands_free @ hands_free)
+    assert 0.0 < s < 1.0
+    np.testing.assert_allclose(hands_capped, s * hands_free, atol=1e-9)
