@@ -283,9 +283,9 @@ def plan_main(argv=None) -> int:
         help="remove states keep the limb on its contact, unloaded (SequencerConfig)",
     )
     ap.add_argument(
-        "--no-lift-off-check",
+        "--lift-off-check",
         action="store_true",
-        help="accept lifted removes without a static lift-off (SequencerConfig.lift_off_check)",
+        help="accept a lifted remove only with a static lift-off (SequencerConfig.lift_off_check)",
     )
     ap.add_argument("--execute", action="store_true", help="execute the plan in PyBullet")
     args = ap.parse_args(argv)
@@ -308,7 +308,7 @@ def plan_main(argv=None) -> int:
             max_backtracks=args.max_backtracks,
             max_states=args.max_states,
             remove_touching=args.remove_touching,
-            lift_off_check=not args.no_lift_off_check,
+            lift_off_check=args.lift_off_check,
         )
         with console.status(f"planning {args.scene} with {args.robot} (tau x {ts})..."):
             result = plan(scene, robot, config=cfg)

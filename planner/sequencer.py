@@ -8,8 +8,8 @@ order (default :data:`planner.robot.LIMBS`: right hand, left hand, right foot, l
 1. ``remove``: Algorithm 1 on the current contacts without ``l``'s contact (if ``l`` has no
    contact, the current state relabelled). If it fails, the sequencer backtracks to the
    previous transition's reach and reselects with the failure BRLV. A remove state with the
-   limb lifted off its contact is kept only if the limb can leave the contact statically on
-   the way there (``lift_off_check``; else the touching remove, else a failed remove).
+   limb lifted off its contact can be required to have a static lift-off on the way there
+   (``lift_off_check``, off by default; else the touching remove, else a failed remove).
 2. ``reach``: the selector (:mod:`planner.selector`) ranks ``l``'s candidates from the remove
    state. For each, in order: the IK moves the remove posture to put ``l`` on the candidate
    (CoM kept horizontally, supports kept), while the wrench QP is solved on the supports only,
@@ -120,7 +120,11 @@ class SequencerConfig:
             Measured on the 0.6 step-ladder plan without it: the right foot's remove from
             step 1 had no lift-off posture within the contact limits (the lifted state's CoM
             16 cm forward and 31 cm up), the left foot's from the floor needed 1.58 x the
-            instantaneous limit, and neither executed.
+            instantaneous limit, and neither executed. Off by default: with it the 2-step
+            step ladder has no plan at 0.6 x or 0.8 x (the left foot cannot leave the floor
+            with the right one on step 1) and needs 1000 states / 400 backtracks at 1.0 x
+            (28 states, 117 backtracks, ~100 s), while the default search finds the paper's
+            kind of plan (key poses all BRLV-feasible) in seconds.
     """
 
     optimizer: OptimizerConfig = field(default_factory=lambda: OptimizerConfig(max_iterations=20))
@@ -143,7 +147,7 @@ class SequencerConfig:
     torque_iterations: int = 80
     approach_clearance: float = 0.1
     remove_touching: bool = False
-    lift_off_check: bool = True
+    lift_off_check: bool = False
 
 
 def sequencer_config_from_dict(data: dict) -> SequencerConfig:
@@ -1060,13 +1064,15 @@ class PlannerSession:
 
 
 def default_selector(scene, config: SequencerConfig | None = None) -> GreedySelector:
-    """The greedy selector (Eq. 8) with the scene's ``alpha``, ``beta``, ``gamma``."""
+    """The greedy selector (Eq. 8) with the scene's ``alpha``, ``beta``, ``gamma`` (and its
+    optional ``arm_alignment``, default 0: Eq. 8 as in the paper)."""
     cfg = config or SequencerConfig()
     p = scene.planner
     return GreedySelector(
         alpha=float(p.get("alpha", 1.4)),
         beta=float(p.get("beta", 1.0)),
         gamma=float(p.get("gamma", cfg.optimizer.gamma)),
+        arm_alignment=float(p.get("arm_alignment", 0.0)),
     )
 
 

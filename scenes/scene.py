@@ -41,7 +41,7 @@ SURFACE_TOL = 1e-6
 #: Largest difference between a candidate's normal and its body's outward normal [-].
 NORMAL_TOL = 1e-6
 #: Keys of :attr:`Scene.planner` checked by :meth:`Scene.validate` (finite, non-negative).
-PLANNER_KEYS = ("alpha", "beta", "gamma", "torque_scale")
+PLANNER_KEYS = ("alpha", "beta", "gamma", "torque_scale", "arm_alignment")
 
 
 def limb_kind(limb: str) -> str:
@@ -232,7 +232,8 @@ class Scene:
         params: the generator's parameters (plain data), enough to rebuild the scene.
         seed: random seed of a randomised scene, ``None`` for a deterministic one.
         planner: the paper's planner parameters for this scene: ``alpha``, ``beta`` (selector
-            gains, Eq. 8), ``gamma`` (BRLV gain, Eq. 7), ``torque_scale`` (tau_max factor).
+            gains, Eq. 8), ``gamma`` (BRLV gain, Eq. 7), ``torque_scale`` (tau_max factor);
+            optionally ``arm_alignment`` (the selector's term ``delta``, not in the paper).
     """
 
     name: str

@@ -536,6 +536,7 @@ MALFORMED = [
     ("stances.start.tail", "floor/left/0", "stances.start.tail"),
     ("limits.hand.mu_xy", -0.3, "limits.hand.mu_xy"),
     ("limits.foot.bilateral", "yes", "limits.foot.bilateral"),
+    ("planner.arm_alignment", -5.0, "planner.arm_alignment"),
     ("bodies[2].shape", "sphere", "bodies[2].shape"),
     ("bodies", {"a": 1}, "bodies"),
     ("target_direction", [0.0, 0.0, 2.0], "target_direction"),
@@ -625,3 +626,15 @@ def test_validate_rejects_duplicate_names_and_off_surface_candidates(ladder):
     )
     with pytest.raises(SceneError, match=r"candidates\[3\]\.position"):
         off.validate()
+
+
+def test_scene_arm_alignment_reaches_the_default_selector(ladder):
+    """A scene's optional ``planner.arm_alignment`` is the greedy selector's delta; without it
+    delta is 0 (Eq. 8 as in the paper)."""
+    from dataclasses import replace
+
+    from planner.sequencer import default_selector
+
+    assert default_selector(ladder).arm_alignment == 0.0
+    tuned = replace(ladder, planner={**ladder.planner, "arm_alignment": 5.0})
+    assert default_selector(tuned).arm_alignment == 5.0
