@@ -20,7 +20,8 @@ order (default :data:`planner.robot.LIMBS`: right hand, left hand, right foot, l
 3. ``suspend``: Algorithm 1 on all contacts, warm-started from the reach posture (which is
    itself a solution: the reach state relabelled is the fallback).
 
-A limb with no acceptable candidate (selector returns nothing) is skipped. Backtracking pops
+A limb with no acceptable candidate (selector returns nothing) is skipped; optionally
+(``skip_failed_removes``, off by default) so is a limb whose remove fails. Backtracking pops
 the last committed transition and continues its candidate list, ranked with the failure
 BRLV. The search stops on the goal, or when a budget (states, backtracks, time) is spent or
 backtracking is exhausted; it never raises for an infeasible scene.
@@ -125,6 +126,14 @@ class SequencerConfig:
             with the right one on step 1) and needs 1000 states / 400 backtracks at 1.0 x
             (28 states, 117 backtracks, ~100 s), while the default search finds the paper's
             kind of plan (key poses all BRLV-feasible) in seconds.
+        skip_failed_removes: when a limb's remove fails, the next limbs of the cycle are
+            tried from the same committed state (each once) before backtracking; off (the
+            default): the sequencer backtracks at once, as in the paper's strict cyclic order.
+            Measured on the vertical ladder at 1.0 x (both feet on rung 1, right hand on rung
+            10 at 2.0 m, left hand on rung 5-6, CoM 0.25-0.3 m behind the rungs): the right
+            hand's remove has no wrench distribution within the contact limits (one hand pulls
+            at most its F0 of 50 N along its normal), the left hand's is feasible; with the
+            option the left hand moves up (rung 9) instead of the search backtracking.
     """
 
     optimizer: OptimizerConfig = field(default_factory=lambda: OptimizerConfig(max_iterations=20))
@@ -148,6 +157,7 @@ class SequencerConfig:
     approach_clearance: float = 0.1
     remove_touching: bool = False
     lift_off_check: bool = False
+    skip_failed_removes: bool = False
 
 
 def sequencer_config_from_dict(data: dict) -> SequencerConfig:
@@ -986,7 +996,7 @@ class PlannerSession:
     def _advance(self) -> None:
         """From the committed state, run to the next decision, or end the search."""
         seq, cfg = self._seq, self.config
-        n, skipped = len(cfg.limb_order), 0
+        n, skipped, failed = len(cfg.limb_order), 0, 0
         while True:
             current = self.current
             if seq.goal_reached(current):
@@ -1011,6 +1021,10 @@ class PlannerSession:
                 f"max|BRLV| {remove.brlv_max:.3f}" if remove else seq.last_reason,
             )
             if remove is None:
+                if cfg.skip_failed_removes and failed < n - 1:
+                    failed += 1  # try the next limb in the cycle before backtracking
+                    self._cursor += 1
+                    continue
                 self._backtrack(seq.last_failure)
                 return
             left = current.contact(limb)

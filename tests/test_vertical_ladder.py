@@ -1,0 +1,75 @@
+"""The vertical ladder's stall (both feet on rung 1, no hand can be released) and the
+sequencer's ``skip_failed_removes`` option."""
+
+from __future__ import annotations
+
+import pytest
+
+import planner.sequencer as sequencer
+from planner.robot import load_robot
+from planner.sequencer import SequencerConfig, plan
+from planner.verify import check_state
+from scenes import make_scene
+
+
+def _run(monkeypatch, skip: bool):
+    """Step ladder 0.15 m away (cheap) with the right hand's remove made to fail."""
+    orig = sequencer._Sequencer.remove
+
+    def remove(self, current, limb):
+        if limb == "right_hand":
+            self.last_failure, self.last_reason = None, "forced failure (test)"
+            return None, True
+        return orig(self, current, limb)
+
+    monkeypatch.setattr(sequencer._Sequencer, "remove", remove)
+    scene = make_scene("step_ladder", base_distance=0.15)
+    cfg = SequencerConfig(max_states=6, max_time=60.0, skip_failed_removes=skip)
+    return plan(scene, load_robot("talos", 1.0), config=cfg)
+
+
+@pytest.mark.parametrize("skip", [False, True])
+def test_skip_failed_removes_tries_the_next_limb_before_backtracking(monkeypatch, skip):
+    """Off (default): a failed remove backtracks (here: nothing to pop, the search ends with
+    no transition). On: the next limb in the cycle (left hand) is tried."""
+    assert SequencerConfig().skip_failed_removes is False
+    res = _run(monkeypatch, skip)
+    limbs = [t.limb for t in res.stats.transitions]
+    if skip:
+        assert limbs and limbs[0] == "left_hand", res.reason
+        assert "right_hand" not in limbs
+    else:
+        assert limbs == [] and "backtracking exhausted" in res.reason, res.reason
+
+
+STATES = 130  # the left hand's rung 9 reach is state ~110 (measured)
+
+
+@pytest.fixture(scope="module")
+def skip_run():
+    """The vertical ladder at tau_max = 1.0 x with ``skip_failed_removes`` (about 30 s).
+
+    Measured (300 states, about 50 s): without the option the search stalls with both feet
+    on rung 1 (right hand on rung 10, left on rung 5-6), the right hand's remove having no
+    wrench distribution within the contact limits, and spends its budget backtracking (4
+    transitions); with it the left hand's remove is tried and the left hand moves to rung 9.
+    """
+    scene = make_scene("vertical_ladder")
+    cfg = SequencerConfig(max_states=STATES, max_time=120.0, skip_failed_removes=True)
+    return scene, plan(scene, load_robot("talos", 1.0), config=cfg)
+
+
+def test_a_hand_moves_after_both_feet_are_on_rung_1(skip_run):
+    """With the option a hand transition follows the two feet's on rung 1, and every state
+    of the partial plan is BRLV-feasible and passes the independent statics check."""
+    scene, res = skip_run
+    tr = res.stats.transitions
+    feet = [i for i, t in enumerate(tr) if t.limb.endswith("foot")]
+    assert len(feet) >= 2, tr
+    on_rung = {tr[i].limb: tr[i].candidate for i in feet}
+    assert all(scene.candidate(c).kind == "rung" for c in on_rung.values()), tr
+    assert any(t.limb.endswith("hand") for t in tr[max(feet) + 1 :]), tr
+    p = res.plan if res.success else res.partial
+    for s in p.states:
+        chk = check_state(p.robot, s.q, s.contacts, s.wrenches, s.tau)
+        assert chk.ok() and s.feasible, (s, chk)
