@@ -287,6 +287,11 @@ def plan_main(argv=None) -> int:
         action="store_true",
         help="accept a lifted remove only with a static lift-off (SequencerConfig.lift_off_check)",
     )
+    ap.add_argument(
+        "--skip-failed-removes",
+        action="store_true",
+        help="after a failed remove try the next limbs before backtracking (SequencerConfig)",
+    )
     ap.add_argument("--execute", action="store_true", help="execute the plan in PyBullet")
     args = ap.parse_args(argv)
     console = Console(width=110)
@@ -309,6 +314,7 @@ def plan_main(argv=None) -> int:
             max_states=args.max_states,
             remove_touching=args.remove_touching,
             lift_off_check=args.lift_off_check,
+            skip_failed_removes=args.skip_failed_removes,
         )
         with console.status(f"planning {args.scene} with {args.robot} (tau x {ts})..."):
             result = plan(scene, robot, config=cfg)
