@@ -22,7 +22,14 @@ same way (a few rounds; the landing segment is not checked, its ends are fixed):
 on the step ladder the straight line passes the tread edges. Near the target body (or the
 start body) a point is pushed along that surface's normal, i.e. away from the plane of the
 contact surface, rather than along the collision normal of the nearest feature: at a tread's
-front edge that normal points back and down and never clears it. The spline leaves the start along
+front edge that normal points back and down and never clears it. The
+via points also keep ``margin`` to the robot's own trunk (pelvis, torso, head) placed as at
+the start and at the end key pose (``trunk_clearance``): on the step ladder a hand swing from
+the remove pose (hand at the hip, 26 cm behind) to the rail passed 11 cm through the pelvis;
+the IK's self-collision constraints stopped it there (CoM 4 cm off its line, contacts 6 mm
+off, 3 samples of 19 not converged), the torso twisted (``torso_2`` at 1.68 x the
+instantaneous limit at 8 s) and the swing had no window; with the via point pushed 25 cm
+outward: [3.53, 8.0] s. The spline leaves the start along
 the start surface normal and lands along the target normal (clamped end tangents). The
 orientation goes from the start to the end orientation by a slerp driven by a quintic
 smoothstep of ``sigma / sigma_approach``: the limb is aligned with the target from the
@@ -54,7 +61,23 @@ seed is the previous sample moved by one step of the joint-space interpolation b
 key poses, and the IK steps are damped (1e-3): warm-started from the previous sample alone
 with the IK's light damping, a redundant or free arm drifted to another IK branch than the end
 key pose's and the path jumped back in its last sample (step ladder at torque scale 0.6: up to
-1.8 rad between two samples of 21 on a free arm, accelerations that tipped the robot). The
+1.8 rad between two samples of 21 on a free arm, accelerations that tipped the robot). By
+default (``bidirectional``) a backward pass from the end key pose (seeded the same way,
+backwards) is solved too, and each inner sample is polished from the blend of the two
+passes, ``interpolate(forward, backward, smoothstep(sigma))``: the path leaves on the start
+key pose's IK branch and arrives on the end key pose's. Measured on the step ladder at torque
+scale 0.6, right-hand swing: with the forward pass alone the polished samples jittered
+(single joints up to 0.47 rad between samples, the free left arm and the torso
+included) and at every duration up to 4 s some sample had no wrenches within the contact
+limits; with the backward pass the largest step is 0.27 rad and the window is [2.56, 4.62]
+s. Its upper end is the static load of the swinging arm, not the dynamics: the arm held out
+toward the approach point loads ``arm_right_2`` to 1.37 ``tau_max`` at sigma 0.75 (the end
+key pose: 0.95) with either pass, and a slower swing holds that posture for longer than the
+3 s average allows. If the backward pass fails (a target out of reach from the end's side)
+or a backward sample does not converge (a stalled IK may jump on to another branch; measured
+on the torque-scale 1.0 step ladder's first hand swing, stalled from sigma 0.95 to 0.75 near
+the rail, then 0.4 rad off at 0.7: the blend zig-zagged there and the swing fell in
+PyBullet at 5, 6.2 and 7 s, base distance 0.15 m), the forward pass alone is used. The
 samples are joined by a cubic spline in the tangent space at the start configuration
 (``pin.difference``).
 
@@ -218,6 +241,21 @@ class _LimbShapes:
         self.btf = [coal.Transform3s(b.rotation, b.position) for b in self.bodies]
         self.req = distance_request()
 
+    def add_trunk(self, robot: Robot, configurations: Sequence[np.ndarray]) -> None:
+        """Also keep clear of the robot's trunk (the shapes on no limb's own branch: pelvis,
+        torso, head) placed as at each of ``configurations``; obstacle indices from
+        ``len(bodies)`` on."""
+        shp = robot_shapes(robot)
+        m = robot.model
+        d = m.createData()
+        trunk = [i for i, lb in enumerate(shp.limbs) if lb is None]
+        for q in configurations:
+            pin.forwardKinematics(m, d, np.asarray(q, dtype=float))
+            for i in trunk:
+                oMs = d.oMi[int(shp.joints[i])] * shp.placements[i]
+                self.bshapes.append(shp.shapes[i])
+                self.btf.append(coal.Transform3s(oMs.rotation, oMs.translation))
+
     def clearance(self, position, rotation, skip: Sequence[int] = ()):
         """``(distance [m], unit direction away from the nearest body, body index)``."""
         oMc = pin.SE3(rotation, np.asarray(position, dtype=float))
@@ -239,7 +277,7 @@ class _LimbShapes:
 def _touching(shapes: _LimbShapes, position, rotation, tol: float = 0.01) -> list[int]:
     out = []
     for b in range(len(shapes.bodies)):
-        others = [i for i in range(len(shapes.bodies)) if i != b]
+        others = [i for i in range(len(shapes.bshapes)) if i != b]
         if shapes.clearance(position, rotation, others)[0] < tol:
             out.append(b)
     return out
@@ -256,6 +294,7 @@ def swing_path(
     margin: float = 0.03,
     max_pushes: int = 40,
     check_samples: int = 40,
+    trunk_configurations: Sequence[np.ndarray] = (),
 ) -> SwingPath:
     """Collision-free swing path of ``limb`` from its pose at ``q_start`` to ``target``.
 
@@ -267,6 +306,10 @@ def swing_path(
         bodies: scene bodies to keep clear of.
         approach_distance: offset [m] of the approach point along the target normal (5 cm).
         margin: clearance [m] the via points keep to the bodies.
+        trunk_configurations: configurations (nq,) at which the robot's trunk shapes (those
+            on no limb's own branch: pelvis, torso, head) count as further bodies to keep
+            clear of (trunk shapes within ``margin`` of the limb at its start or end pose
+            are left out: they cannot be cleared).
         max_pushes: cap on the number of pushes.
         check_samples: samples of the spline checked between the points.
     """
@@ -283,6 +326,23 @@ def swing_path(
     shapes = _LimbShapes(robot, limb, q_start, bodies)
     start_bodies = _touching(shapes, p0, R0)
     end_bodies = _touching(shapes, p4, target.rotation)
+    if trunk_configurations:
+        # a trunk shape the limb starts or ends near (a hand resting on the hip) cannot be
+        # kept clear of: left out
+        n0 = len(shapes.bshapes)
+        shapes.add_trunk(robot, trunk_configurations)
+        n1 = len(shapes.bshapes)
+
+        def alone(k, p, R):
+            return shapes.clearance(p, R, [j for j in range(n1) if j != k])[0]
+
+        keep = list(range(n0)) + [
+            k
+            for k in range(n0, n1)
+            if min(alone(k, p0, R0), alone(k, p4, target.rotation)) >= margin
+        ]
+        shapes.bshapes = [shapes.bshapes[k] for k in keep]
+        shapes.btf = [shapes.btf[k] for k in keep]
     length = float(np.linalg.norm(p3 - p0) + approach_distance)
 
     def spline(pts):
@@ -339,7 +399,7 @@ def swing_path(
                 # not required there (the hand closes on it) but it may not be penetrated
                 # (measured: fingertips 20 mm inside a tread's front edge 9 cm before the
                 # target caught the edge in PyBullet)
-                others = [k for k in range(len(bodies)) if k not in end_bodies]
+                others = [k for k in range(len(shapes.bshapes)) if k not in end_bodies]
                 d_end, n_end, b_end = shapes.clearance(x, R, others)
                 eff = d_end + 0.5 * margin  # < 0.5 margin exactly when penetrating
                 if d_end < 0 and (worst is None or eff < worst[0]):
@@ -467,6 +527,10 @@ def connect(
     lift_tol: float = 1e-3,
     seeding: str = "interpolate",
     ik_damping: float = 1e-3,
+    bidirectional: bool = True,
+    trunk_clearance: bool = True,
+    gravity_weight: float = 0.0,
+    gravity_trust_region: float = 0.05,
 ) -> MotionPath:
     """Whole-body path from key pose ``start`` to key pose ``end`` (module docstring).
 
@@ -487,6 +551,21 @@ def connect(
             alone if that does not converge); ``"forward"``: from the previous one only.
         ik_damping: Tikhonov damping of the IK steps (larger than the IK's default: the
             solution stays near its seed in the null space, module docstring).
+        bidirectional: also solve a backward pass from the end key pose and polish the
+            smoothstep blend of the two passes (module docstring; the forward pass alone
+            where a backward sample does not converge); off: the forward pass with the
+            remaining difference to the end spread over it (the former path).
+        trunk_clearance: the swing path's via points also keep ``margin`` to the robot's
+            trunk (pelvis, torso, head) as placed at the start and at the end key pose
+            (:func:`swing_path`'s ``trunk_configurations``).
+        gravity_weight: weight of the IK's gravity task (:func:`planner.ik.solve_ik`) on
+            the actuated joints whose subtree holds no contact (0: off). Measured on the
+            0.6 step-ladder plan's 21 segments (with the two options above, before the
+            backward pass's convergence rule): at 0.01 the
+            hand swings' windows become [3.53, 8.0] and [1.98, 8.0] s (from [2.56, 4.62]
+            and [3.53, 8.0]) and one more segment gets one, but two lose theirs and ten
+            start later (e.g. 0.6 -> 3.3 s), so it is off by default.
+        gravity_trust_region: the IK's trust region [rad or m] with the gravity task.
 
     Raises:
         InvalidInput: the two states move more than one limb, or ``samples < 3``.
@@ -518,6 +597,7 @@ def connect(
             bodies,
             approach_distance=approach_distance,
             margin=margin,
+            trunk_configurations=(start.q, end.q) if trunk_clearance else (),
         )
     m = robot.model
     c0, c1 = np.array(start.com), np.array(end.com)
@@ -556,6 +636,15 @@ def connect(
         return cs, c0 + (c1 - c0) * min(x / rel, 1.0)
 
     kw = dict(max_iterations=ik_iterations, damping=ik_damping)
+    if gravity_weight > 0:  # actuated joints whose subtree holds no contact: least gravity torque
+        held = {c.limb for c in contacts}
+        busy = set()
+        for lb in held:
+            busy.update(robot.limb(lb).joints)
+        kw["gravity_joints"] = [6 + i for i, n in enumerate(robot.joint_names) if n not in busy]
+        kw["gravity_weight"] = gravity_weight
+        kw["trust_region"] = gravity_trust_region
+    qa, qb = np.asarray(start.q), np.asarray(end.q)
 
     def solve(x, *seeds):
         """The IK from the first seed that converges (else the smallest contact error)."""
@@ -578,7 +667,6 @@ def connect(
             raise error
         return best[1]
 
-    qa, qb = np.asarray(start.q), np.asarray(end.q)
     if seeding not in ("interpolate", "forward"):
         raise InvalidInput("seeding", seeding, "must be 'interpolate' or 'forward'")
     # forward pass: each sample warm-started by the previous one, moved by the step of the
@@ -588,6 +676,17 @@ def connect(
     for x in sig[1:]:
         seeds = [pin.integrate(m, qs[-1], step), qs[-1]] if seeding == "interpolate" else [qs[-1]]
         qs.append(np.array(solve(x, *seeds).q))
+    if bidirectional:  # backward pass from the end key pose, blended with the forward one
+        qr = [np.array(qb)]
+        try:
+            for x in sig[-2::-1]:
+                ik = solve(x, pin.integrate(m, qr[-1], -step), qr[-1])
+                if not ik.converged:  # a stalled backward sample may jump on: forward only
+                    raise PlannerError("the backward pass does not converge")
+                qr.append(np.array(ik.q))
+            qr = qr[::-1]
+        except PlannerError:  # or a target out of reach from the end's side
+            bidirectional = False
     # spread the remaining difference to the end key pose, then polish
     delta = pin.difference(m, qs[-1], qb)
     errs, com_errs, clear, conv = [], [], [], 0
@@ -598,8 +697,13 @@ def connect(
         elif k == samples - 1:
             out.append(np.array(end.q))
         else:
-            q_blend = pin.integrate(m, qs[k], float(_smoothstep(x)) * delta)
-            ik = solve(x, q_blend, qs[k])
+            if bidirectional:
+                u = float(_smoothstep(x))
+                q_blend = pin.interpolate(m, qs[k], qr[k], u)
+                ik = solve(x, q_blend, qs[k] if u < 0.5 else qr[k])
+            else:
+                q_blend = pin.integrate(m, qs[k], float(_smoothstep(x)) * delta)
+                ik = solve(x, q_blend, qs[k])
             out.append(np.array(ik.q))
             errs.append(max(e[0] for e in ik.contact_errors.values()))
             com_errs.append(ik.com_error)

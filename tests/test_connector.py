@@ -300,3 +300,36 @@ def test_lift_off_scan_tells_feasible_and_infeasible_removes():
     assert not last.feasible and last.peak == np.inf and last.q is None
     with pytest.raises(InvalidInput, match="remove"):
         lift_off(robot, states[0], states[0], scene.bodies)
+
+
+def test_step_ladder_hand_swings_have_a_window():
+    """The first two hand swings (remove -> reach, right then left hand) of the 0.6
+    step-ladder plan have a feasible duration and the left hand's path keeps its gripper out
+    of the pelvis. With the former path (no
+    backward pass, via points blind to the robot's trunk) neither has one: the right-hand
+    swing's polished samples jitter (no wrenches within the contact limits at short
+    durations), the left hand's straight line passes 11 cm through the pelvis, where the IK's
+    self-collision constraints stop it off its CoM line."""
+    from planner.ik import collision_checker
+
+    scene, robot, states = step_ladder_06_plan()
+    swings = [
+        (a, b)
+        for a, b in itertools.pairwise(states)
+        if a.phase == "remove" and b.phase == "reach" and b.target_limb.endswith("hand")
+    ]
+    assert len(swings) >= 2
+    swings = swings[:2]
+    checker = collision_checker(robot, scene.bodies)
+    durations = (1.0, 2.0, 3.0, 4.0, 6.0, 8.0)
+    for a, b in swings:
+        path = connect(robot, a, b, scene.bodies)
+        assert path.ik_converged == 1.0 and path.max_com_error < 5e-3
+        tw = timing_window(robot, path, durations, bisections=0)
+        assert tw.feasible, (b.target_limb, tw)
+        for q in path.q_samples:  # no self-penetration deeper than the IK's tolerance
+            assert checker.min_clearance(q, activation=0.2).value > -0.01
+    former = {"bidirectional": False, "trunk_clearance": False}
+    for a, b in swings:
+        path = connect(robot, a, b, scene.bodies, **former)
+        assert not timing_window(robot, path, durations, bisections=0).feasible
