@@ -146,6 +146,15 @@ class ExecutorConfig:
             ``headroom``).
         torsional_friction: the feet get the TFM limits' ``mu_z`` as PyBullet's spinning
             friction (module docstring); ``False``: none (PyBullet's default).
+        hand_servo: a swinging hand's arm (its own joints, shoulder down) tracks the planned
+            hand pose in the world rather than only its joint angles: each step the arm's
+            joint targets get the damped least-squares correction ``J^T (J J^T + l I)^-1 e``
+            of the 6-D error ``e`` [m, rad] (world) between the planned contact frame at
+            ``t`` and the one at the measured configuration (floating base included), until
+            the grasp is made. Without it the base's drift moved the hand: on the 0.6 x
+            step-ladder plan a swing ended 43 mm from its rail with the base 2 cm off and
+            tilted 0.06 rad. Needs the CoM balance (``balance_omega > 0``: measured state).
+        hand_servo_damping: ``l`` [m^2] of ``hand_servo``.
     """
 
     timestep: float = 1e-3
@@ -166,6 +175,8 @@ class ExecutorConfig:
     balance_hands: bool = True
     balance_headroom: bool = True
     torsional_friction: bool = True
+    hand_servo: bool = True
+    hand_servo_damping: float = 1e-4
 
 
 @dataclass(frozen=True)
@@ -610,6 +621,7 @@ class Executor:
         landed = False
         landing = np.nan  # swing limb's distance from its target at the end of the motion
         closing = traj.swing_target is not None and robot.limb(traj.swing_limb).kind == "hand"
+        servo = _HandServo(robot, traj, self._qidx, cfg) if closing and cfg.hand_servo else None
         for step in range(-n_settle, n_motion + n_after + 1):
             t = step * dt
             tc = min(max(t, 0.0), traj.duration)
@@ -626,6 +638,8 @@ class Executor:
             else:
                 q, v = self._state(velocity=True)
                 qa, dqa = q[self._qidx], v[6:]
+            if servo is not None and balance is not None and not landed:
+                qa_ref = qa_ref + servo.correction(q, i0 if a < 0.5 else i0 + 1)
             tau = ff + kp * (qa_ref - qa) + kd * (dqa_ref - dqa)
             if balance is not None:
                 tau += balance.torques(q, v, i0 if a < 0.5 else i0 + 1)
@@ -738,6 +752,43 @@ class Executor:
             contact_limbs=tuple(limbs),
             frames=tuple(frames),
         )
+
+
+class _HandServo:
+    """Joint-target corrections that keep a swinging hand on its planned world pose
+    (``ExecutorConfig.hand_servo``)."""
+
+    def __init__(self, robot: Robot, traj: Trajectory, qidx: np.ndarray, cfg: ExecutorConfig):
+        m = robot.model
+        lb = robot.limb(traj.swing_limb)
+        self.model, self.data = m, m.createData()
+        self.fid = lb.frame_id
+        own = [m.getJointId(j) for j in lb.own_joints]
+        self.cols = np.array([m.joints[j].idx_v for j in own])  # velocity indices
+        # positions of those joints in the actuated vector (the executor's joint order)
+        self.act = np.array([int(np.flatnonzero(qidx == m.joints[j].idx_q)[0]) for j in own])
+        self.n = len(qidx)
+        self.damping = float(cfg.hand_servo_damping)
+        ref = m.createData()
+        self.targets = []
+        for qk in traj.q:  # the planned contact frame at every sample [m], world
+            pin.framesForwardKinematics(m, ref, np.asarray(qk))
+            self.targets.append(ref.oMf[self.fid].copy())
+
+    def correction(self, q: np.ndarray, k: int) -> np.ndarray:
+        """Correction [rad] of the actuated joint targets at measured ``q`` (nq,), sample ``k``."""
+        m, d = self.model, self.data
+        pin.computeJointJacobians(m, d, q)
+        pin.updateFramePlacements(m, d)
+        cur, ref = d.oMf[self.fid], self.targets[k]
+        e = np.concatenate(
+            [ref.translation - cur.translation, pin.log3(ref.rotation @ cur.rotation.T)]
+        )
+        J = pin.getFrameJacobian(m, d, self.fid, pin.LOCAL_WORLD_ALIGNED)[:, self.cols]
+        dq = J.T @ np.linalg.solve(J @ J.T + self.damping * np.eye(6), e)
+        out = np.zeros(self.n)
+        out[self.act] = dq
+        return out
 
 
 def execute(

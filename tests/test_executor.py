@@ -261,3 +261,30 @@ def test_com_balance_scales_the_hands_share_to_the_joints_headroom():
     s = hands_capped @ hands_free / (hands_free @ hands_free)
     assert 0.0 < s < 1.0
     np.testing.assert_allclose(hands_capped, s * hands_free, atol=1e-9)
+
+
+def test_hand_servo_makes_the_grasp_the_base_drift_would_miss():
+    """Segment 13 of the 0.6 step-ladder plan (a right-hand swing to the rail, timing window
+    [4.9, 8] s): with the arm tracking only its joint angles the floating base drifts ~2 cm
+    and tilts up to 0.06 rad and the hand stops > 3 cm from the rail (grasp not made); with
+    ``hand_servo`` (the arm corrected toward the planned world pose of the hand) it lands
+    within the grasp tolerance, without a fall or slipping supports."""
+    from test_connector import step_ladder_06_plan
+
+    from planner.executor import Executor
+    from planner.playback import execute_segment
+
+    scene, robot, states = step_ladder_06_plan()
+    a, b = states[13], states[14]
+    assert (a.phase, b.phase, b.target_limb) == ("remove", "reach", "right_hand")
+    landing = {}
+    for servo in (False, True):
+        cfg = ExecutorConfig(hand_servo=servo)
+        with Executor(robot, scene.bodies, cfg) as ex:
+            seg = execute_segment(ex, robot, a, b, scene.bodies)
+        assert seg.window is not None
+        landing[servo] = seg.report.landing_error
+        if servo:
+            assert seg.success, seg.reason
+            assert not seg.report.fall and max(seg.report.max_slip.values()) < 0.02
+    assert landing[False] > cfg.grasp_slip > landing[True], landing
