@@ -637,11 +637,8 @@ def connect(
 
     kw = dict(max_iterations=ik_iterations, damping=ik_damping)
     if gravity_weight > 0:  # actuated joints whose subtree holds no contact: least gravity torque
-        held = {c.limb for c in contacts}
-        busy = set()
-        for lb in held:
-            busy.update(robot.limb(lb).joints)
-        kw["gravity_joints"] = [6 + i for i, n in enumerate(robot.joint_names) if n not in busy]
+        held = [c.limb for c in contacts]
+        kw["gravity_joints"] = robot.unloaded_joints(held, locked=True).tolist()
         kw["gravity_weight"] = gravity_weight
         kw["trust_region"] = gravity_trust_region
     qa, qb = np.asarray(start.q), np.asarray(end.q)

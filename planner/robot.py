@@ -378,6 +378,23 @@ class Robot:
         except ValueError:
             raise FrameNotFound(name, self.joint_names) from None
 
+    def unloaded_joints(self, limbs, *, locked: bool = False) -> np.ndarray:
+        """Velocity indices (>= 6) of the actuated joints on none of ``limbs``' chains
+        (:attr:`Limb.joints`, i.e. whose subtree holds none of these limbs' contact frames):
+        with only ``limbs`` in contact, such a joint's static torque is its gravity torque.
+        The locked joints (:attr:`locked`) only with ``locked``."""
+        busy = set()
+        for name in limbs:
+            busy.update(self.limb(name).joints)
+        return np.array(
+            [
+                6 + i
+                for i, n in enumerate(self.joint_names)
+                if n not in busy and (locked or not self.locked[i])
+            ],
+            dtype=int,
+        )
+
     def check_configuration(self, q: np.ndarray, field: str = "q") -> np.ndarray:
         """Return ``q`` as a float array after checking its size and finiteness."""
         q = np.asarray(q, dtype=float)

@@ -124,7 +124,7 @@ class SequencerConfig:
             instantaneous limit, and neither executed. Off by default: with it the 2-step
             step ladder has no plan at 0.6 x or 0.8 x (the left foot cannot leave the floor
             with the right one on step 1) and needs 1000 states / 400 backtracks at 1.0 x
-            (28 states, 117 backtracks, ~100 s), while the default search finds the paper's
+            (28 states, 117 backtracks, 47-71 s here), while the default search finds the paper's
             kind of plan (key poses all BRLV-feasible) in seconds.
         skip_failed_removes: when a limb's remove fails, the next limbs of the cycle are
             tried from the same committed state (each once) before backtracking; off (the
@@ -132,7 +132,7 @@ class SequencerConfig:
             Measured on the vertical ladder at 1.0 x (both feet on rung 1, right hand on rung
             10 at 2.0 m, left hand on rung 5-6, CoM 0.25-0.3 m behind the rungs): the right
             hand's remove has no wrench distribution within the contact limits (one hand pulls
-            at most its F0 of 50 N along its normal), the left hand's is feasible; with the
+            at most its F_max along its normal), the left hand's is feasible; with the
             option the left hand moves up (rung 9) instead of the search backtracking.
     """
 
@@ -470,20 +470,9 @@ class _Sequencer:
         reaching or free arm at several times its torque limits. Small trust region (the task
         is strongly nonlinear); if the contact and CoM tasks are not met in the end, an IK
         without posture pull finishes from there (with it, the posture would walk back)."""
-        m, cfg = self.robot.model, self.cfg
+        cfg = self.cfg
         # joints with no loaded contact in their subtree: their torque is their gravity torque
-        loaded = {
-            m.frames[self.robot.limb(c.limb).frame_id].parentJoint
-            for c in contacts
-            if c.limb != limb
-        }
-        idx = [
-            m.joints[j].idx_v
-            for j in range(2, m.njoints)
-            if m.joints[j].nv == 1
-            and not self.robot.locked[m.joints[j].idx_v - 6]
-            and not loaded.intersection(m.subtrees[j])
-        ]
+        idx = self.robot.unloaded_joints([c.limb for c in contacts if c.limb != limb]).tolist()
         kw = dict(solver=cfg.optimizer.ik_solver, max_iterations=cfg.torque_iterations)
         self.ik_calls += 1
         try:

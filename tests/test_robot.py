@@ -59,3 +59,24 @@ def test_configuration_checks(talos):
     q[10] = np.nan
     with pytest.raises(InvalidInput, match="finite"):
         talos.check_configuration(q)
+
+
+@pytest.mark.parametrize("name", ["talos", "g1"])
+def test_unloaded_joints_are_those_whose_subtree_holds_no_contact(name):
+    """``Robot.unloaded_joints(limbs)`` equals its definition through Pinocchio's subtrees:
+    the 1-dof joints whose subtree contains none of the limbs' contact frames' parent joints
+    (unlocked only, unless ``locked``), for every subset of the limbs."""
+    import itertools
+
+    robot = load_robot(name)
+    m = robot.model
+    for k in range(len(LIMBS) + 1):
+        for limbs in itertools.combinations(LIMBS, k):
+            loaded = {m.frames[robot.limb(lb).frame_id].parentJoint for lb in limbs}
+            free = [j for j in range(2, m.njoints) if not loaded.intersection(m.subtrees[j])]
+            expect = [m.joints[j].idx_v for j in free]
+            unlocked = [v for v in expect if not robot.locked[v - 6]]
+            assert robot.unloaded_joints(limbs).tolist() == unlocked
+            assert robot.unloaded_joints(limbs, locked=True).tolist() == expect
+    with pytest.raises(LimbNotFound):
+        robot.unloaded_joints(["tail"])
