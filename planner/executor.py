@@ -621,7 +621,7 @@ class Executor:
         landed = False
         landing = np.nan  # swing limb's distance from its target at the end of the motion
         closing = traj.swing_target is not None and robot.limb(traj.swing_limb).kind == "hand"
-        servo = _HandServo(robot, traj, self._qidx, cfg) if closing and cfg.hand_servo else None
+        servo = _HandServo(robot, traj, cfg) if closing and cfg.hand_servo else None
         for step in range(-n_settle, n_motion + n_after + 1):
             t = step * dt
             tc = min(max(t, 0.0), traj.duration)
@@ -758,16 +758,14 @@ class _HandServo:
     """Joint-target corrections that keep a swinging hand on its planned world pose
     (``ExecutorConfig.hand_servo``)."""
 
-    def __init__(self, robot: Robot, traj: Trajectory, qidx: np.ndarray, cfg: ExecutorConfig):
+    def __init__(self, robot: Robot, traj: Trajectory, cfg: ExecutorConfig):
         m = robot.model
         lb = robot.limb(traj.swing_limb)
         self.model, self.data = m, m.createData()
         self.fid = lb.frame_id
         own = [m.getJointId(j) for j in lb.own_joints]
         self.cols = np.array([m.joints[j].idx_v for j in own])  # velocity indices
-        # positions of those joints in the actuated vector (the executor's joint order)
-        self.act = np.array([int(np.flatnonzero(qidx == m.joints[j].idx_q)[0]) for j in own])
-        self.n = len(qidx)
+        self.n = robot.nu  # the actuated vector: velocity coordinates 6.. (as kp, tau_max)
         self.damping = float(cfg.hand_servo_damping)
         ref = m.createData()
         self.targets = []
@@ -787,7 +785,7 @@ class _HandServo:
         J = pin.getFrameJacobian(m, d, self.fid, pin.LOCAL_WORLD_ALIGNED)[:, self.cols]
         dq = J.T @ np.linalg.solve(J @ J.T + self.damping * np.eye(6), e)
         out = np.zeros(self.n)
-        out[self.act] = dq
+        out[self.cols - 6] = dq
         return out
 
 
