@@ -29,6 +29,7 @@ import numpy as np
 from planner.contact import F0_HAND_LADDER, F_CST_FOOT, F_CST_HAND, TFMLimits
 from planner.exceptions import InvalidInput, SceneError
 from planner.geometry import Body, Box, Cylinder, rotation_about
+from scenes.params import check_params
 from scenes.scene import Candidate, Scene, contact_rotation
 
 #: The paper's planner parameters (Sections III-A and III-C, Figs. 3, 8, 10).
@@ -1009,9 +1010,12 @@ def make_scene(name: str, **params: Any) -> Scene:
 
     Raises:
         SceneError: unknown ``name`` (the message lists :data:`SCENES`).
-        TypeError: an unknown parameter for that generator.
-        InvalidInput: a parameter out of range.
+        ParameterNotFound: an unknown parameter for that generator (a ``TypeError``; the
+            message lists the valid ones).
+        InvalidInput: a parameter of the wrong kind, NaN, infinite or out of range
+            (:func:`scenes.params.check_params`, then the generator's own checks).
     """
     if name not in _GENERATORS:
         raise SceneError("name", f"unknown scene {name!r}; valid scenes: {', '.join(SCENES)}")
+    check_params(name, _GENERATORS[name], params)
     return _GENERATORS[name](**params)
