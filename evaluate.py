@@ -45,9 +45,11 @@ import sys
 import time
 from pathlib import Path
 
+import gymnasium as gym
 import numpy as np
 
 from planner.atomic import atomic_write_text
+from planner.exceptions import PlannerError
 
 SELECTORS = ("greedy", "random", "learned-replace", "learned-seed")
 DEFAULT_POLICY = Path(__file__).resolve().parent / "agents" / "policies" / "rockwall_maskableppo"
@@ -328,6 +330,13 @@ def main(argv=None) -> int:
     env_kwargs = dict(env_kwargs or {})
     if wants_policy and env_kwargs != policy_meta.get("env_kwargs", {}):
         print(f"note: the policy was trained with env kwargs {policy_meta.get('env_kwargs')}")
+    try:  # a bad env id or kwargs: one line here, not a traceback from every worker
+        from agents.envs import make_env
+
+        make_env(env_id, env_kwargs).close()
+    except (PlannerError, gym.error.Error, TypeError, ValueError) as e:
+        print(f"evaluate.py: error: env {env_id} with kwargs {env_kwargs}: {e}", file=sys.stderr)
+        return 2
     settings = {
         "env_id": env_id,
         "env_kwargs": env_kwargs,

@@ -174,7 +174,7 @@ class ClimbEnv(gym.Env):
         self._fixed_scene = None if self.random_scene else make_scene(scene, **self.scene_params)
         ref = self._fixed_scene or make_scene(scene, **{**self.scene_params, "seed": 0})
         ts = torque_scale if torque_scale is not None else ref.planner.get("torque_scale", 0.4)
-        self.robot = load_robot(robot, float(ts))
+        self.robot = load_robot(robot, ts)
         if isinstance(sequencer, dict):  # plain data, e.g. gym.make(..., sequencer={...})
             sequencer = sequencer_config_from_dict({"max_time": math.inf, **sequencer})
         self.sequencer = sequencer or SequencerConfig(max_time=math.inf)

@@ -34,6 +34,9 @@ class NameNotFound(PlannerError, KeyError):
     def __str__(self) -> str:  # KeyError would quote the message
         return self.args[0]
 
+    def __reduce__(self):  # pickling (a worker process's error) rebuilds from the fields
+        return type(self), (self.name, self.valid), self.__dict__
+
 
 class RobotNotFound(NameNotFound):
     """An unknown robot name was asked for."""
@@ -63,6 +66,9 @@ class SolverNotFound(PlannerError, ValueError):
             f"QP solver {name!r} is not available; installed solvers: {', '.join(self.available)}"
         )
 
+    def __reduce__(self):
+        return type(self), (self.name, self.available), self.__dict__
+
 
 class InvalidInput(PlannerError, ValueError):
     """An argument is malformed: wrong shape, NaN or infinite, out of range."""
@@ -72,6 +78,9 @@ class InvalidInput(PlannerError, ValueError):
         self.value = value
         self.reason = reason
         super().__init__(f"invalid {field}: {reason} (got {value!r})")
+
+    def __reduce__(self):
+        return type(self), (self.field, self.value, self.reason), self.__dict__
 
 
 class NoSolutionFound(PlannerError):
@@ -133,6 +142,9 @@ class FieldError(PlannerError, ValueError):
         self.path = path
         where = f"{path}: " if path else ""
         super().__init__(f"{where}{field}: {reason}")
+
+    def __reduce__(self):
+        return type(self), (self.field, self.reason, self.path), self.__dict__
 
 
 class SceneError(FieldError):

@@ -1010,8 +1010,9 @@ def make_scene(name: str, **params: Any) -> Scene:
 
     Raises:
         SceneError: unknown ``name`` (the message lists :data:`SCENES`).
-        ParameterNotFound: an unknown parameter for that generator (a ``TypeError``; the
-            message lists the valid ones).
+        ParameterNotFound: an unknown parameter for that generator (the message lists the
+            valid ones; a ``KeyError``, not the ``TypeError`` a bad keyword would raise, which
+            ``gymnasium.make`` rebuilds from its message alone).
         InvalidInput: a parameter of the wrong kind, NaN, infinite or out of range
             (:func:`scenes.params.check_params`, then the generator's own checks).
     """

@@ -21,8 +21,8 @@ from planner.exceptions import InvalidInput, NameNotFound
 VARIABLE_LENGTH: frozenset[tuple[str, str]] = frozenset({("step_ladder", "rises")})
 
 
-class ParameterNotFound(NameNotFound, TypeError):
-    """A keyword that the scene generator does not have (a ``TypeError``, as Python's own)."""
+class ParameterNotFound(NameNotFound):
+    """A keyword that the scene generator does not have."""
 
     kind = "parameter"
 

@@ -123,3 +123,28 @@ def test_evaluate_refuses_to_resume_with_other_settings(policy, tmp_path):
         timeout=120,
     )
     assert res.returncode == 2 and "other settings" in res.stderr
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "words"),
+    [
+        ({"scene_params": {"bogus": 1}}, ("unknown parameter 'bogus'", "n_rocks")),
+        ({"torque_scale": "x"}, ("torque_scale", "must be a number")),
+    ],
+)
+def test_evaluate_names_bad_env_kwargs_before_any_run(tmp_path, kwargs, words):
+    """Bad env kwargs end evaluate.py with exit 2 and one line naming the value, before any
+    worker starts or any file is written (it was a traceback from each worker)."""
+    out = tmp_path / "out"
+    cmd = [sys.executable, str(ROOT / "evaluate.py"), "--selectors", "greedy", "--walls", "1"]
+    r = subprocess.run(
+        [*cmd, "--env-kwargs", json.dumps(kwargs), "--out", str(out), "--no-plots"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert r.returncode == 2, r.stderr
+    assert "Traceback" not in r.stderr
+    for w in words:
+        assert w in r.stderr
+    assert not out.exists()
