@@ -40,6 +40,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
+import math
 import multiprocessing
 import os
 import re
@@ -49,10 +50,12 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import gymnasium as gym
 import numpy as np
 import yaml
 
 from planner.atomic import atomic_write_text
+from planner.exceptions import PlannerError
 
 ALGOS = ("MaskablePPO", "PPO", "DQN")
 
@@ -158,19 +161,73 @@ def parse_args(argv=None) -> Args:
                 f"--export, --progress-bar, --verbose may change (got {sorted(changed)})"
             )
     elif ns.get("config"):
-        data = yaml.safe_load(Path(ns["config"]).read_text()) or {}
-        values.update({k.replace("-", "_"): v for k, v in data.items()})
+        try:
+            data = yaml.safe_load(Path(ns["config"]).read_text()) or {}
+        except (OSError, yaml.YAMLError) as e:
+            p.error(f"--config {ns['config']}: {e}")
+        if not isinstance(data, dict):
+            p.error(f"--config {ns['config']}: must be a mapping of settings, got {data!r}")
+        values.update({str(k).replace("-", "_"): v for k, v in data.items()})
     values.update(ns)
     names = {f.name for f in dataclasses.fields(Args)}
     unknown = set(values) - names
     if unknown:
         p.error(f"unknown settings {sorted(unknown)}")
+    for f in dataclasses.fields(Args):  # YAML 1.1 reads 3e-4 (no dot) as a string
+        if f.type == "float" and isinstance(values.get(f.name), str):
+            try:
+                values[f.name] = float(values[f.name])
+            except ValueError:
+                pass  # reported below, naming the flag
     args = Args(**values)
+    for problem in _range_problems(args):
+        p.error(problem)
     if args.algo not in ALGOS:
         p.error(f"--algo must be one of {ALGOS}, got {args.algo!r}")
     if not 1 <= args.n_envs <= os.cpu_count() * 4:
         p.error(f"--n-envs must be >= 1, got {args.n_envs}")
     return args
+
+
+#: Settings that must be > 0 (positive) or >= 0, and those within [0, 1].
+_POSITIVE = (
+    "total_timesteps",
+    "learning_rate",
+    "n_steps",
+    "batch_size",
+    "n_epochs",
+    "clip_range",
+    "buffer_size",
+    "train_freq",
+    "target_update_interval",
+    "eval_episodes",
+)
+_NON_NEGATIVE = ("ent_coef", "learning_starts", "eval_freq", "checkpoint_freq", "verbose")
+_UNIT = ("gamma", "gae_lambda", "exploration_fraction", "exploration_final_eps")
+
+
+def _range_problems(args: Args) -> list[str]:
+    """What is wrong with the numeric settings (types as the fields', finite, in range)."""
+    out = []
+    for f in dataclasses.fields(Args):
+        v = getattr(args, f.name)
+        flag = "--" + f.name.replace("_", "-")
+        if f.type in ("int", "float"):
+            kinds = (int,) if f.type == "int" else (int, float)
+            if isinstance(v, bool) or not isinstance(v, kinds) or not math.isfinite(v):
+                out.append(f"{flag} must be a finite {f.type}, got {v!r}")
+            elif f.name in _POSITIVE and v <= 0:
+                out.append(f"{flag} must be > 0, got {v!r}")
+            elif f.name in _NON_NEGATIVE and v < 0:
+                out.append(f"{flag} must be >= 0, got {v!r}")
+            elif f.name in _UNIT and not 0 <= v <= 1:
+                out.append(f"{flag} must be within [0, 1], got {v!r}")
+    if not isinstance(args.env_kwargs, dict):
+        out.append(f"--env-kwargs must be a JSON object, got {args.env_kwargs!r}")
+    arch = args.net_arch
+    if not isinstance(arch, list) or not all(isinstance(n, int) and n > 0 for n in arch):
+        out.append(f"--net-arch must be positive layer sizes, got {arch!r}")
+    return out
 
 
 def _field_docs() -> dict:
@@ -420,6 +477,13 @@ def main(argv=None) -> int:
             args.run_name or f"{args.env_id.replace('/', '-')}__{args.algo}__{args.seed}__{stamp}"
         )
         run_dir = Path(args.runs_dir) / name
+        try:  # a bad env id or kwargs: one line, and no run folder left behind
+            make_env(args.env_id, args.env_kwargs, TRAIN_SEEDS)().close()
+        except (PlannerError, gym.error.Error, TypeError, ValueError) as e:
+            print(
+                f"train.py: error: env {args.env_id} with {args.env_kwargs}: {e}", file=sys.stderr
+            )
+            return 2
         run_dir.mkdir(parents=True, exist_ok=False)
         last = None
         config = {"args": dataclasses.asdict(args), "command": sys.argv, "created": stamp}

@@ -65,6 +65,54 @@ def test_settings_precedence_defaults_yaml_command_line(tmp_path):
         train.parse_args(["--config", str(cfg)])
 
 
+@pytest.mark.parametrize(
+    ("yaml_text", "argv", "words"),
+    [
+        ("", ["--learning-rate", "nan"], ("--learning-rate", "finite")),
+        ("", ["--gamma", "1.5"], ("--gamma", "[0, 1]")),
+        ("", ["--n-steps", "0"], ("--n-steps", "> 0")),
+        ("", ["--net-arch", "64", "0"], ("--net-arch",)),
+        ("", ["--env-kwargs", "[1]"], ("--env-kwargs", "JSON object")),
+        ("learning_rate: fast\n", [], ("--learning-rate", "'fast'")),
+        ("- a list\n", [], ("mapping",)),
+        (None, [], ("No such file",)),
+    ],
+)
+def test_bad_settings_are_named(tmp_path, capsys, yaml_text, argv, words):
+    """A bad setting (NaN, out of range, wrong type, a missing or malformed --config file)
+    exits 2 with one line naming it."""
+    train = _load_train_module()
+    cfg = tmp_path / "c.yaml"
+    if yaml_text is not None:
+        cfg.write_text(yaml_text)
+    with pytest.raises(SystemExit) as info:
+        train.parse_args(["--config", str(cfg), *argv])
+    assert info.value.code == 2
+    err = capsys.readouterr().err
+    for w in words:
+        assert w in err
+
+
+def test_yaml_exponent_without_dot_is_a_float(tmp_path):
+    """YAML 1.1 reads ``3e-4`` as a string; a float setting takes it as the number."""
+    train = _load_train_module()
+    cfg = tmp_path / "c.yaml"
+    cfg.write_text("learning_rate: 3e-4\n")
+    assert train.parse_args(["--config", str(cfg)]).learning_rate == 3e-4
+
+
+def test_bad_env_kwargs_leave_no_run_folder(tmp_path):
+    """An unknown scene parameter is named (exit 2) before the run folder is created."""
+    cmd = [sys.executable, str(ROOT / "train.py"), "--runs-dir", str(tmp_path / "runs")]
+    kwargs = json.dumps({"scene_params": {"bogus": 1}})
+    out = subprocess.run(
+        [*cmd, "--env-kwargs", kwargs], capture_output=True, text=True, timeout=300
+    )
+    assert out.returncode == 2, out.stderr
+    assert "unknown parameter 'bogus'" in out.stderr and "Traceback" not in out.stderr
+    assert not (tmp_path / "runs").exists()
+
+
 def test_train_tiny_run_checkpoints_and_resumes(tmp_path):
     """256 steps write a checkpoint and policies; --resume continues the step counter."""
     cfg = tmp_path / "tiny.yaml"
