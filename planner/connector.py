@@ -50,6 +50,19 @@ Such a limb is therefore held only until ``release`` (``sigma`` = 0.5): its wren
 and then the limb leaves along its contact normal to its end pose (cubic Hermite in a
 smoothstep of the remaining ``sigma``, zero speed at both ends). A limb whose end pose is its
 contact's (the hands') is held, with its load decreasing as ``1 - sigma``, to the end.
+The posture at ``release`` is the lift-off: the limb touching its contact with zero wrench,
+which every continuous motion from the loaded to the lifted limb passes. When that posture at
+the end key pose's CoM exceeds the instantaneous limits (:func:`lift_off`; the posture is held
+for an instant only), the CoM at ``release`` is instead where :func:`lift_off`'s scan of the
+line between the key poses' CoMs finds the least loaded lift-off posture
+(``MotionPath.lift_off_fraction``), and it goes on to the end key pose's CoM (smoothstep) while
+the limb leaves (``connect(lift_off_scan=True)``, the default). Measured on the step ladder's
+left-foot remove from the floor (other foot on step 1) at torque scale 0.8: the lift-off at
+the remove state's CoM has max |BRLV| 1.25 (standing knee), at 80 % of the way 1.06 (the
+standing foot's normal force); the path's IK converges at every sample (79 % with the
+release at the remove state's CoM; contact errors 0.1 mm instead of 8.7 mm), but that
+posture and the motion on from it to the remove state (CoM 16 cm forward and 15 cm up) are
+still beyond the limits: no duration window either way.
 
 Whole-body motion. :func:`connect` solves the IK (:func:`planner.ik.solve_ik`, collision-free)
 at ``samples`` values of ``sigma``: the support contacts fixed, the swing frame on its path and
@@ -128,6 +141,7 @@ import numpy as np
 import pinocchio as pin
 from scipy.interpolate import CubicSpline
 
+from planner.brlv import BRLV, COMPONENTS
 from planner.collision import body_shape, distance_request, robot_shapes
 from planner.contact import ContactState
 from planner.exceptions import InfeasibleStance, InvalidInput, PlannerError
@@ -150,6 +164,9 @@ VIA_KNOTS = (0.3, 0.6)
 APPROACH_KNOT = 0.8
 #: Tolerance on the normalised torque peaks (QP round-off at an active torque bound) [-].
 LIMIT_TOL = 1e-6
+#: Fractions of the way between a remove's key poses' horizontal CoMs at which the lift-off
+#: posture is looked for (:func:`lift_off`; shared by the connector and the sequencer).
+LIFT_OFF_FRACTIONS = tuple(float(f) for f in np.linspace(0.0, 1.0, 11))
 
 
 def _ro(a, dtype=float) -> np.ndarray:
@@ -511,6 +528,9 @@ class MotionPath:
     release: float = 1.0
     #: The released limbs that lift off their contact at ``release`` (module docstring).
     lifted: tuple[str, ...] = ()
+    #: Where on the line between the key poses' horizontal CoMs the CoM is at ``release``
+    #: (1: the end key pose's; less: the least loaded lift-off posture, module docstring).
+    lift_off_fraction: float = 1.0
 
 
 def connect(
@@ -531,6 +551,7 @@ def connect(
     trunk_clearance: bool = True,
     gravity_weight: float = 0.0,
     gravity_trust_region: float = 0.05,
+    lift_off_scan: bool = True,
 ) -> MotionPath:
     """Whole-body path from key pose ``start`` to key pose ``end`` (module docstring).
 
@@ -566,6 +587,11 @@ def connect(
             and [3.53, 8.0]) and one more segment gets one, but two lose theirs and ten
             start later (e.g. 0.6 -> 3.3 s), so it is off by default.
         gravity_trust_region: the IK's trust region [rad or m] with the gravity task.
+        lift_off_scan: for a remove whose limb lifts off, if the static lift-off posture at
+            the end key pose's CoM exceeds the instantaneous limits, release the limb with
+            the CoM where :func:`lift_off` finds the least loaded lift-off posture on the
+            line between the key poses' CoMs (``MotionPath.lift_off_fraction``; module
+            docstring); off: always at the end key pose's CoM (the former path).
 
     Raises:
         InvalidInput: the two states move more than one limb, or ``samples < 3``.
@@ -613,6 +639,10 @@ def connect(
     if lifts and not 0.0 < release < 1.0:
         raise InvalidInput("release", release, "must lie in (0, 1)")
     rel = release if lifts else 1.0
+    frac = 1.0  # where on the CoM line the released limb lifts off
+    if lifts and lift_off_scan:
+        frac = _lift_off_fraction(robot, start, end, bodies)
+    c_rel = c0 + frac * (c1 - c0)  # CoM target at the lift-off
 
     def lifted(ct, p1, R1, x):
         """The released limb's contact frame after lift-off: it leaves along the contact
@@ -633,7 +663,10 @@ def connect(
             lim = end.contact(swing.limb).limits
             cs.append(ContactState(swing.limb, swing.position(x), swing.rotation(x), lim))
         # with a lift-off, the CoM is over the remaining supports before the limb leaves
-        return cs, c0 + (c1 - c0) * min(x / rel, 1.0)
+        # (at c_rel), then goes on to the end key pose's with the limb off its contact
+        if x <= rel:
+            return cs, c0 + (c_rel - c0) * (x / rel)
+        return cs, c_rel + (c1 - c_rel) * float(_smoothstep((x - rel) / (1.0 - rel)))
 
     kw = dict(max_iterations=ik_iterations, damping=ik_damping)
     if gravity_weight > 0:  # actuated joints whose subtree holds no contact: least gravity torque
@@ -730,7 +763,23 @@ def connect(
         _model=m,
         release=rel,
         lifted=tuple(lifts),
+        lift_off_fraction=frac,
     )
+
+
+def _lift_off_fraction(robot: Robot, start: RobotState, end: RobotState, bodies) -> float:
+    """Where on the line between the key poses' horizontal CoMs [-] (0: start, 1: end) a
+    remove's limb lifts off in :func:`connect`: 1 when the static lift-off posture there is
+    within the instantaneous limits (or the transition is not a plain remove), else the
+    fraction of :func:`lift_off`'s least loaded posture over ``LIFT_OFF_FRACTIONS`` (1 when
+    none has wrenches within the contact limits)."""
+    try:
+        lo = lift_off(robot, start, end, bodies, fractions=LIFT_OFF_FRACTIONS)
+    except InvalidInput:  # e.g. a released contact while another limb swings
+        return 1.0
+    if lo.peaks[-1] <= 1.0 + LIMIT_TOL or not np.isfinite(lo.peak):
+        return 1.0
+    return float(lo.fraction)
 
 
 @dataclass(frozen=True)
@@ -739,12 +788,14 @@ class LiftOff:
 
     Attributes:
         limb: the removed limb.
-        peak: ``max_j |tau_j| / (tau_max_j / 0.7)`` [-] of the best posture, the removed
-            limb touching its contact with zero wrench (``inf``: no posture has wrenches
-            within the contact limits).
+        peak: ``max |BRLV|`` [-] of the best posture under the instantaneous limits (joint
+            torques over ``tau_max / 0.7``, contact forces and moments over their F_max),
+            the removed limb touching its contact with zero wrench (``inf``: no posture has
+            wrenches within the contact limits).
         fraction: where on the line between the key poses' horizontal CoMs the best posture
             lies [-] (0: start, 1: end).
-        joint: the joint of ``peak``.
+        joint: the element of ``peak``: a joint name, or ``"<limb>.<component>"`` for a
+            contact force or moment (e.g. ``"right_foot.fz"``).
         q: the best posture (nq,) (``None`` if no IK solved).
         peaks: ``peak`` per fraction tried.
     """
@@ -768,7 +819,7 @@ def lift_off(
     end: RobotState,
     bodies: Sequence = (),
     *,
-    fractions: Sequence[float] = tuple(np.linspace(0.0, 1.0, 11)),
+    fractions: Sequence[float] = LIFT_OFF_FRACTIONS,
     ik_iterations: int = 100,
     solver: str = "daqp",
     q_init: np.ndarray | None = None,
@@ -781,19 +832,27 @@ def lift_off(
     toe-off or a jump). This scans such postures: the IK holds all of ``start``'s contacts
     with the CoM horizontally at ``fractions`` of the way to ``end``'s (warm-started from one
     fraction to the next), and the static BRLV QP under the instantaneous limits gives the
-    removed limb zero wrench. Measured on the step ladder at torque scale 0.6 (CoP half
-    size 3.5 cm): leaving the ground with the other foot on step 1 (20 cm up, 53 cm ahead)
-    needs the standing knee at 1.6-2.3 ``tau_max`` (1.13-1.6 x the instantaneous limit) at
-    every fraction, also with the CoM raised; leaving step 1 with the other foot on step 3
-    has no wrenches within the contact limits at any fraction. Such a remove key pose has no
+    removed limb zero wrench; a posture is within the limits when its whole BRLV is (the
+    torques and the supports' normalised forces and moments: the QP's relaxed solution keeps
+    the torques within the limits by loading a support beyond its F_max). Measured on the
+    step ladder at torque scale 0.6 (CoP half size 3.5 cm): leaving the ground with the
+    other foot on step 1 (20 cm up, 53 cm ahead) needs the standing knee at 1.6-2.3
+    ``tau_max`` (1.13-1.6 x the instantaneous limit) at every fraction, also with the CoM
+    raised (30 % of the way: 1.13; the CoM cannot rise there, the IK does not reach it);
+    at 0.8 the standing foot carries 1.06-1.07 F_max at every fraction from 30 % (the knee
+    then at 0.85-0.99 x the instantaneous limit), at 1.0 it does except at the remove
+    state's CoM; leaving step 1 with the other foot on step 3 has no wrenches within the
+    contact limits at any fraction (the CoM cannot come within 24 cm of the step-3 foot
+    with the step-1 foot still touching). Such a remove key pose has no
     feasible motion to it, whatever the timing. A fraction whose IK leaves a contact more
     than ``contact_tol`` off counts as ``inf`` (no such posture found); the CoM need not be
     met (the wrench QP is solved at the posture found; as in :func:`connect`, whose IK
     samples keep the best effort).
 
-    :func:`connect` releases such a limb at ``release`` with the CoM at ``end``'s: its
-    lift-off posture is the one at fraction 1 (the sequencer checks that one,
-    ``SequencerConfig.lift_off_check``).
+    :func:`connect` releases such a limb at ``release`` with the CoM at ``end``'s (fraction
+    1) when that posture is within the limits, else at the best fraction (``lift_off_scan``);
+    the sequencer accepts a lifted remove when some fraction is
+    (``SequencerConfig.lift_off_check``).
 
     Args:
         fractions: where on the line between the key poses' horizontal CoMs to look [-].
@@ -834,12 +893,22 @@ def lift_off(
         except (InfeasibleStance, PlannerError):
             peaks.append(np.inf)
             continue
-        r = np.abs(sol.tau) / fast.tau_max
-        j = int(np.argmax(r))
-        peaks.append(float(r[j]))
-        if r[j] < best[0]:
-            best = (float(r[j]), float(f), robot.joint_names[j], q)
+        peak, what = _largest_element(sol.brlv)
+        peaks.append(peak)
+        if peak < best[0]:
+            best = (peak, float(f), what, q)
     return LiftOff(limb, best[0], best[1], best[2], best[3], tuple(peaks))
+
+
+def _largest_element(brlv: BRLV) -> tuple[float, str]:
+    """``(max |BRLV| [-], its name)``: a joint name, or ``"<limb>.<component>"`` for a
+    contact force or moment (normalised by its F_max)."""
+    names = list(brlv.joint_names)
+    for lb in brlv.limbs.values():
+        names += [f"{lb.limb}.{c}" for c in COMPONENTS]
+    e = np.abs(brlv.elements)
+    j = int(np.argmax(e))
+    return float(e[j]), names[j]
 
 
 # -- dynamic wrench QP ------------------------------------------------------------------------

@@ -50,7 +50,7 @@ import numpy as np
 import pinocchio as pin
 
 from planner.brlv import compute_brlv
-from planner.connector import lift_off
+from planner.connector import LIFT_OFF_FRACTIONS, lift_off
 from planner.contact import ContactState, contact_from_candidate
 from planner.exceptions import InfeasibleStance, InvalidInput, PlannerError
 from planner.ik import solve_ik
@@ -112,20 +112,24 @@ class SequencerConfig:
             climbs (31 states, 19 backtracks), but the step ladder stops at the left foot's
             remove from the floor (at 0.6 x no static lift-off exists; at 1.0 x its reach
             ends at max |BRLV| 1.075).
-        lift_off_check: a lifted remove state is accepted only if its lift-off posture
-            exists: the limb touching its contact with zero wrench, the CoM horizontally at
-            the remove state's, within the instantaneous limits (:func:`planner.connector.
-            lift_off` at fraction 1, the posture :func:`~planner.connector.connect` passes
-            when it releases the limb). Otherwise the touching remove (as
+        lift_off_check: a lifted remove state is accepted only if a lift-off posture
+            exists: the limb touching its contact with zero wrench, the CoM horizontally
+            somewhere on the line between the current and the remove state's CoMs
+            (``planner.connector.LIFT_OFF_FRACTIONS``), within the instantaneous limits
+            (:func:`planner.connector.lift_off`; :func:`~planner.connector.connect` releases
+            the limb at the remove state's CoM if the posture there is within them, else at
+            the least loaded fraction's). Otherwise the touching remove (as
             ``remove_touching``) is the remove state if feasible, else the remove fails.
             Measured on the 0.6 step-ladder plan without it: the right foot's remove from
-            step 1 had no lift-off posture within the contact limits (the lifted state's CoM
-            16 cm forward and 31 cm up), the left foot's from the floor needed 1.58 x the
-            instantaneous limit, and neither executed. Off by default: with it the 2-step
-            step ladder has no plan at 0.6 x or 0.8 x (the left foot cannot leave the floor
-            with the right one on step 1) and needs 1000 states / 400 backtracks at 1.0 x
-            (28 states, 117 backtracks, 47-71 s here), while the default search finds the paper's
-            kind of plan (key poses all BRLV-feasible) in seconds.
+            step 1 had no lift-off posture within the contact limits at any fraction (the
+            lifted state's CoM 16 cm forward and 31 cm up), the left foot's from the floor
+            needed 1.58 x the instantaneous limit at the remove state's CoM and 1.13 x at
+            best (30 % of the way), and neither executed. Off by default: with the check
+            at fraction 1 only (before the scan) the 2-step step ladder had no plan at 0.6 x
+            or 0.8 x (the left foot cannot leave the floor with the right one on step 1) and
+            needed 1000 states / 400 backtracks at 1.0 x (28 states, 117 backtracks, 47-71 s
+            here), while the default search finds the paper's kind of plan (key poses all
+            BRLV-feasible) in seconds.
         skip_failed_removes: when a limb's remove fails, the next limbs of the cycle are
             tried from the same committed state (each once) before backtracking; off (the
             default): the sequencer backtracks at once, as in the paper's strict cyclic order.
@@ -417,33 +421,28 @@ class _Sequencer:
         state = self.optimize(supports, q, current.com, "remove", limb)
         if state is None or not self.cfg.lift_off_check or self.lifts_off(current, state):
             return state, True
-        peak = self.last_lift_off.peak
+        lo = self.last_lift_off
         touching = self.optimize(supports, current.q, current.com, "remove", limb, (c,))
         if touching is None:
             self.last_failure = None
             self.last_reason = (
-                f"no static lift-off (peak {peak:.2f} x the instantaneous limit at the lifted "
-                f"remove's CoM; touching remove: {self.last_reason})"
+                f"no static lift-off (max |BRLV| {lo.peak:.2f} under the instantaneous limits"
+                f" ({lo.joint or 'no equilibrium'}) on the way to the lifted remove's CoM; "
+                f"touching remove: {self.last_reason})"
             )
         return touching, True
 
     def lifts_off(self, current: RobotState, remove: RobotState) -> bool:
-        """Has the limb released from ``current`` to ``remove`` a static lift-off posture at
-        ``remove``'s CoM (``SequencerConfig.lift_off_check``)? The IK walks there from
-        ``current`` in quarters of the CoM's way; the result is kept in ``last_lift_off``
-        (its ``peak``: the one at ``remove``'s CoM)."""
-        self.ik_calls += 4
-        lo = lift_off(
-            self.robot,
-            current,
-            remove,
-            self.bodies,
-            fractions=(0.25, 0.5, 0.75, 1.0),
-            ik_iterations=self.cfg.ik_max_iterations,
-            solver=self.cfg.optimizer.solver,
-        )
-        self.last_lift_off = replace(lo, peak=lo.peaks[-1], fraction=1.0)
-        return self.last_lift_off.feasible
+        """Has the limb released from ``current`` to ``remove`` a static lift-off posture on
+        the line between their horizontal CoMs (``SequencerConfig.lift_off_check``)? The
+        scan is :func:`~planner.connector.connect`'s (``LIFT_OFF_FRACTIONS``, the same IK),
+        so the connector finds the posture the check accepted and releases the limb there
+        (at ``remove``'s CoM when that posture is within the limits). The result is kept in
+        ``last_lift_off`` (its ``peak``: the least loaded posture's)."""
+        self.ik_calls += len(LIFT_OFF_FRACTIONS)
+        lo = lift_off(self.robot, current, remove, self.bodies, fractions=LIFT_OFF_FRACTIONS)
+        self.last_lift_off = lo
+        return lo.feasible
 
     def _ik(self, contacts, com, q, bodies):
         self.ik_calls += 1

@@ -12,8 +12,6 @@ from test_connector import step_ladder_06_plan
 from planner.connector import lift_off
 from planner.sequencer import SequencerConfig, _Sequencer, default_selector
 
-QUARTERS = (0.25, 0.5, 0.75, 1.0)
-
 
 def _foot_removes(states):
     return [
@@ -30,14 +28,15 @@ def _sequencer(scene, robot, check: bool) -> _Sequencer:
 
 def test_removes_without_a_static_lift_off_are_refused():
     """On the 0.6 step-ladder plan made without the check, some lifted foot removes have no
-    lift-off posture within the instantaneous limits at their CoM (the posture the connector
-    passes when it releases the foot); the sequencer recomputes them without the check, and
-    with the check it refuses them or returns the touching remove (foot on its contact,
-    zero wrench, feasible); the removes that lift off are accepted unchanged."""
+    lift-off posture within the instantaneous limits anywhere on the line between their CoMs
+    (:func:`lift_off` over ``LIFT_OFF_FRACTIONS``, the scan the connector releases the foot
+    by); the sequencer recomputes them without the check, and with the check it refuses them
+    or returns the touching remove (foot on its contact, zero wrench, feasible); the removes
+    that lift off are accepted unchanged."""
     scene, robot, states = step_ladder_06_plan()
     removes = _foot_removes(states)
-    peaks = [lift_off(robot, a, b, scene.bodies, fractions=QUARTERS).peaks[-1] for a, b in removes]
-    assert max(peaks) > 1.0 and min(peaks) <= 1.0, peaks
+    peaks = [lift_off(robot, a, b, scene.bodies).peak for a, b in removes]
+    assert max(peaks) > 1.0 and min(peaks) <= 1.0 + 1e-6, peaks
     off, on = _sequencer(scene, robot, False), _sequencer(scene, robot, True)
     data = robot.model.createData()
     for (a, b), peak in zip(removes, peaks, strict=True):
@@ -45,10 +44,10 @@ def test_removes_without_a_static_lift_off_are_refused():
         np.testing.assert_allclose(free.q, b.q, atol=1e-9)  # the plan's remove, recomputed
         checked, removed = on.remove(a, b.target_limb)
         assert removed
-        if peak <= 1.0:
+        if peak <= 1.0 + 1e-6:  # LiftOff.feasible
             np.testing.assert_allclose(checked.q, b.q, atol=1e-9)
             continue
-        assert on.last_lift_off.peak > 1.0
+        assert on.last_lift_off.peak == peak
         if checked is None:
             assert "lift-off" in on.last_reason
             continue
