@@ -124,12 +124,18 @@ class SequencerConfig:
             step 1 had no lift-off posture within the contact limits at any fraction (the
             lifted state's CoM 16 cm forward and 31 cm up), the left foot's from the floor
             needed 1.58 x the instantaneous limit at the remove state's CoM and 1.13 x at
-            best (30 % of the way), and neither executed. Off by default: with the check
-            at fraction 1 only (before the scan) the 2-step step ladder had no plan at 0.6 x
-            or 0.8 x (the left foot cannot leave the floor with the right one on step 1) and
-            needed 1000 states / 400 backtracks at 1.0 x (28 states, 117 backtracks, 47-71 s
-            here), while the default search finds the paper's kind of plan (key poses all
-            BRLV-feasible) in seconds.
+            best (30 % of the way), and neither executed. Off by default: with it (budget
+            1000 states / 400 backtracks) the 2-step step ladder has no plan at 0.6 x, 0.8 x
+            or 1.0 x (the left foot cannot leave the floor with the right one on step 1; at
+            0.6 x and 0.8 x the search is exhausted at that remove, 10 states, 30-35
+            backtracks, 10-12 s; at 1.0 x after 58 backtracks, 18 s), nor with the ladder at
+            ``base_distance`` 0.15 (174 backtracks, 101 s) or 0.25 (budget spent); at 0.35,
+            1.0 x it has one (28 states, 964 generated, 214 backtracks, 104 s). Before the
+            check counted the supports' forces (torques only), it accepted at 1.0 x a 28-state
+            plan whose left foot left the floor with the right foot on step 1 at 1.11-1.13
+            F_max (the wrench QP's relaxed solution); that segment's execution in PyBullet
+            slipped a foot by 97 mm while unloading. The default search finds the paper's
+            kind of plan (key poses all BRLV-feasible) in seconds.
         skip_failed_removes: when a limb's remove fails, the next limbs of the cycle are
             tried from the same committed state (each once) before backtracking; off (the
             default): the sequencer backtracks at once, as in the paper's strict cyclic order.
