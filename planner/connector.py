@@ -57,12 +57,13 @@ for an instant only), the CoM at ``release`` is instead where :func:`lift_off`'s
 line between the key poses' CoMs finds the least loaded lift-off posture
 (``MotionPath.lift_off_fraction``), and it goes on to the end key pose's CoM (smoothstep) while
 the limb leaves (``connect(lift_off_scan=True)``, the default). Measured on the step ladder's
-left-foot remove from the floor (other foot on step 1) at torque scale 0.8: the lift-off at
-the remove state's CoM has max |BRLV| 1.25 (standing knee), at 80 % of the way 1.06 (the
-standing foot's normal force); the path's IK converges at every sample (79 % with the
-release at the remove state's CoM; contact errors 0.1 mm instead of 8.7 mm), but that
-posture and the motion on from it to the remove state (CoM 16 cm forward and 15 cm up) are
-still beyond the limits: no duration window either way.
+left-foot remove from the floor (other foot on step 1), where no lift-off posture is within
+the limits: at torque scale 0.6 the lift-off at the remove state's CoM has max |BRLV| 1.58
+(standing knee), at 30 % of the way 1.13; the path's posture at the release is at 1.11
+instead of 1.58 and all its IK samples converge (74 % before); at 0.8, 1.25 and 1.06 (80 %,
+the standing foot's normal force), the path's release posture (another IK branch, 0.74 rad
+from the scan's) at 1.15, its IK samples 95 % converged (79 %), contact errors 3.5 mm (8.7
+mm). Neither has a duration window, either way.
 
 Whole-body motion. :func:`connect` solves the IK (:func:`planner.ik.solve_ik`, collision-free)
 at ``samples`` values of ``sigma``: the support contacts fixed, the swing frame on its path and
