@@ -1,20 +1,27 @@
 """Benchmark of the motion sequencer with the greedy selector (paper, Section III-B/C).
 
-Plans every scene with Talos and prints, per run: success, states, backtracks, optimizer
-calls, total time, time per state, the reason it stopped, and the ratios to the paper's
+Plans every scene with Talos (or ``--robot g1``) and prints, per run: success, states,
+backtracks, optimizer calls, total time, time per state, the candidate variants the feet
+chose, the reason it stopped, and the ratios to the paper's
 figures (step ladder 2 steps: 24 states / 52.4 s; vertical ladder 5 steps: 60 / 77.6 s; rock
 wall 1.5 m: 160 / 456 s; the paper gives no figure for the car entry). Failures are reported
 as they are.
 
 Run: ``.venv/bin/python bench/bench_planner.py [--rock-seeds 3] [--max-time 300]
 [--torque-scale X] [--reach-factor F] [--opt-iterations N --opt-patience P]
-[--max-backtracks B] [--max-states S]`` (``--torque-scale`` overrides every scene's tau_max
-factor; the others override the selector's reach filter and the sequencer's budgets).
+[--max-backtracks B] [--max-states S] [--robot g1] [--scene-param KEY=VALUE ...]``
+(``--torque-scale`` overrides every scene's tau_max factor; the next ones override the
+selector's reach filter and the sequencer's budgets; ``--scene-param`` values are read as
+JSON, else kept as strings, and go to every scene's generator, e.g.
+``--scenes vertical_ladder --robot g1 --scene-param ladder_distance=0.4``). A summary line
+per scene gives the success rate over its runs (e.g. the rock walls' seeds).
 """
 
 from __future__ import annotations
 
 import argparse
+import json
+from collections import Counter
 from dataclasses import replace
 
 from planner.robot import load_robot
@@ -36,14 +43,15 @@ def run(
     torque_scale: float | None,
     cfg: SequencerConfig,
     reach_factor: float | None = None,
+    robot: str = "talos",
 ) -> dict:
-    """Plan one scene; returns the table row."""
+    """Plan one scene with ``robot``; returns the table row."""
     scene = make_scene(name, **params)
     ts = torque_scale if torque_scale is not None else scene.planner.get("torque_scale", 0.4)
     selector = None
     if reach_factor is not None:
         selector = replace(default_selector(scene, cfg), reach_factor=reach_factor)
-    res = plan(scene, load_robot("talos", ts), selector=selector, config=cfg)
+    res = plan(scene, load_robot(robot, ts), selector=selector, config=cfg)
     st = res.stats
     paper = PAPER.get(name)
     return {
@@ -61,8 +69,22 @@ def run(
         "moved": " ".join(
             f"{t.limb[:1]}{t.limb.split('_')[1][0]}:{t.candidate}" for t in st.transitions
         ),
+        "foot_variants": dict(
+            sorted(Counter(t.variant for t in st.transitions if t.limb.endswith("foot")).items())
+        ),
         "reason": res.reason,
     }
+
+
+def _scene_param(item: str) -> tuple[str, object]:
+    """``KEY=VALUE`` -> ``(KEY, VALUE)``, the value read as JSON if it parses, else a string."""
+    key, sep, value = item.partition("=")
+    if not sep or not key:
+        raise argparse.ArgumentTypeError(f"--scene-param {item!r}: must be KEY=VALUE")
+    try:
+        return key, json.loads(value)
+    except json.JSONDecodeError:
+        return key, value
 
 
 def main(argv=None) -> None:
@@ -76,7 +98,17 @@ def main(argv=None) -> None:
     ap.add_argument("--opt-patience", type=int, default=None)
     ap.add_argument("--max-backtracks", type=int, default=None)
     ap.add_argument("--max-states", type=int, default=None)
+    ap.add_argument("--robot", default="talos", help="robot profile (talos, g1)")
+    ap.add_argument(
+        "--scene-param",
+        type=_scene_param,
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="generator parameter for every scene (repeatable)",
+    )
     args = ap.parse_args(argv)
+    extra = dict(args.scene_param)
     cfg = SequencerConfig(max_time=args.max_time)
     oc = {
         k: v
@@ -91,12 +123,12 @@ def main(argv=None) -> None:
     runs = []
     for name in args.scenes:
         if name == "rock_wall":
-            runs += [(name, {"seed": k}) for k in range(args.rock_seeds)]
+            runs += [(name, {**extra, "seed": k}) for k in range(args.rock_seeds)]
         else:
-            runs.append((name, {}))
+            runs.append((name, dict(extra)))
     rows = []
     for name, params in runs:
-        row = run(name, params, args.torque_scale, cfg, args.reach_factor)
+        row = run(name, params, args.torque_scale, cfg, args.reach_factor, args.robot)
         rows.append(row)
         print(
             f"{row['scene']:<18} tau x{row['tau_scale']:<4} ok={row['success']!s:<5} "
@@ -107,6 +139,20 @@ def main(argv=None) -> None:
             flush=True,
         )
         print(f"    moved: {row['moved'] or '-'}\n    stop: {row['reason']}", flush=True)
+        print(f"    foot variants chosen: {row['foot_variants'] or '-'}", flush=True)
+    for name in dict.fromkeys(n for n, _ in runs):
+        mine = [r for r in rows if r["scene"].split(" seed ")[0] == name]
+        ok = [r for r in mine if r["success"]]
+        mean = {
+            k: sum(r[k] for r in ok) / len(ok) if ok else float("nan")
+            for k in ("states", "backtracks", "time_s")
+        }
+        print(
+            f"{name} ({args.robot}): {len(ok)}/{len(mine)} reached the goal; over those: "
+            f"states {mean['states']:.1f}, backtracks {mean['backtracks']:.1f}, "
+            f"time {mean['time_s']:.1f} s (means)",
+            flush=True,
+        )
 
 
 if __name__ == "__main__":

@@ -390,6 +390,13 @@ def vertical_ladder(
     Goal: CoM rise of ``climb_steps * rung_spacing`` (the paper climbs 5 rungs).
     TFM (paper Fig. 8): mu 0.3, mu_z 0.1, l 0.05, hands F0 = (50 50 50 10 10 10); planner
     alpha 1.4, beta 1.0, gamma 1.0, tau_max 0.7 x.
+
+    Robot size: ``ladder_distance`` [m] (start stance to the rungs' axis) defaults to a
+    Talos-sized 0.45 m. The Unitree G1 (1.32 m) needs a nearer ladder: at 0.45 m it grasps
+    rung 5, puts its right foot on rung 1 and then cannot release the floor foot (7 states,
+    backtracking exhausted); at 0.40 m it climbs the 5 rungs at tau_max 0.7 x (70 states, 18
+    backtracks, ~20 s measured; 0.35 m: 82 states, 7 backtracks; both with its CoM 0-1 cm
+    behind the soles' centres). Rung spacing and foothold sizes stay the paper's.
     """
     params = dict(locals())
     rung_spacing = _positive("rung_spacing", rung_spacing)
