@@ -50,9 +50,17 @@ def skip_run():
     """The vertical ladder at tau_max = 1.0 x with ``skip_failed_removes`` (about 30 s).
 
     Measured (300 states, about 50 s): without the option the search stalls with both feet
-    on rung 1 (right hand on rung 10, left on rung 5-6), the right hand's remove having no
-    wrench distribution within the contact limits, and spends its budget backtracking (4
+    on rung 1 (right hand on rung 10, left on rung 5-6) and spends its budget backtracking (4
     transitions); with it the left hand's remove is tried and the left hand moves to rung 9.
+    Why the right hand's remove fails (bench/bench_release_budget.py, measured at the stall,
+    1.0 x): at the stall's CoM (x = 0.194 m; soles' centres at 0.397 m, rungs at 0.45 m) no
+    wrench distribution exists (contact limits and |F| <= F_max alone need CoM x in [0.247,
+    0.487] m), but one exists closer to the ladder: an IK from the stall with a CoM target
+    of 0.30 m reaches 0.285 m, contacts within 0.2 mm, no collision, and the wrench QP is
+    feasible there (max |BRLV| 0.78; 1.00 with 0.7 x tau_max at that posture; arm_left_3
+    binding). Algorithm 1's remove does not get there: with no equilibrium it steps toward
+    the contacts' centroid, its IK converges only for 3 mm steps (the left elbow against the
+    pelvis, self-clearance 0), and it stops at CoM x 0.21-0.22 m.
     """
     scene = make_scene("vertical_ladder")
     cfg = SequencerConfig(max_states=STATES, max_time=120.0, skip_failed_removes=True)

@@ -1,0 +1,153 @@
+"""Contact budget of releasing one hand: where may the CoM be so that the other contacts hold?
+
+For a stance (the contacts of a plan state) and a limb to release, a linear program over the
+remaining contacts' wrenches finds the smallest and largest CoM x (world) for which the
+robot's weight is held in static equilibrium within the contact limits of Eq. 3 and with
+every wrench component within its BRLV normaliser ``F_max`` (``|f| <= F_max``, ``|n| <=
+N_max``: the force and moment elements of BRLV within [-1, 1], Eq. 5). Joint torques are left
+out, so the window is a necessary condition: a CoM outside it has no feasible state at all,
+whatever the posture; inside it, feasibility still depends on the torques and on whether
+the IK reaches that CoM without collisions.
+
+Plans a scene (default: the vertical ladder) and prints, for every state with both hands and
+both feet in contact, the state's CoM x, the feet's contact x and the CoM-x window of each
+hand's release. Run: ``.venv/bin/python bench/bench_release_budget.py [--robot g1]
+[--torque-scale X] [--max-time S] [--scene-param KEY=VALUE ...] [--plan plan.json]``
+(``--plan``: analyse a saved ``brlv-plan/1`` file instead of planning).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from collections.abc import Sequence
+
+import numpy as np
+from scipy.optimize import linprog
+
+from planner.contact import ContactState
+from planner.robot import GRAVITY
+
+
+def _skew(p: np.ndarray) -> np.ndarray:
+    return np.array([[0.0, -p[2], p[1]], [p[2], 0.0, -p[0]], [-p[1], p[0], 0.0]])
+
+
+def com_window(
+    contacts: Sequence[ContactState], mass: float, axis: int = 0
+) -> tuple[float, float] | None:
+    """Smallest and largest CoM coordinate ``axis`` (world) [m] with a static wrench
+    distribution on ``contacts`` (Eq. 3 and ``|F| <= F_max`` per component, contact frame;
+    gravity ``mass * GRAVITY`` [kg, m s^-2] along world -z at the CoM), the other horizontal
+    CoM coordinate free. ``None`` when no CoM works (e.g. no contact).
+
+    Raises:
+        ValueError: ``axis`` is not 0 (x) or 1 (y), or ``mass`` is not positive.
+    """
+    if axis not in (0, 1):
+        raise ValueError(f"axis must be 0 (x) or 1 (y), got {axis!r}")
+    if not mass > 0:
+        raise ValueError(f"mass must be positive [kg], got {mass!r}")
+    k = len(contacts)
+    if k == 0:
+        return None
+    n = 6 * k + 2  # wrenches (contact frames), then the CoM's x and y
+    weight = mass * GRAVITY
+    rows, rhs, bounds = [], [], []
+    for i, c in enumerate(contacts):
+        C, d = c.limits.inequalities()
+        block = np.zeros((len(d), n))
+        block[:, 6 * i : 6 * i + 6] = C
+        rows.append(block)
+        rhs.append(d)
+        bounds += [(-v, v) for v in c.limits.f_max()]
+    bounds += [(None, None), (None, None)]
+    # sum_i [R_i f_i; R_i n_i + p_i x R_i f_i] + [0, 0, -W; c x (0, 0, -W)] = 0
+    A_eq = np.zeros((6, n))
+    for i, c in enumerate(contacts):
+        R, p = c.rotation, c.position
+        A_eq[:3, 6 * i : 6 * i + 3] = R
+        A_eq[3:, 6 * i : 6 * i + 3] = _skew(p) @ R
+        A_eq[3:, 6 * i + 3 : 6 * i + 6] = R
+    A_eq[3, 6 * k + 1] = -weight  # (c x (0, 0, -W))_x = -W c_y
+    A_eq[4, 6 * k] = weight  # (c x (0, 0, -W))_y = W c_x
+    b_eq = np.array([0.0, 0.0, weight, 0.0, 0.0, 0.0])
+    out = []
+    for sign in (1.0, -1.0):
+        cost = np.zeros(n)
+        cost[6 * k + axis] = sign
+        r = linprog(
+            cost,
+            A_ub=np.vstack(rows),
+            b_ub=np.concatenate(rhs),
+            A_eq=A_eq,
+            b_eq=b_eq,
+            bounds=bounds,
+            method="highs",
+        )
+        if r.status != 0:
+            return None
+        out.append(sign * float(r.fun))
+    return out[0], out[1]
+
+
+def release_windows(state, mass: float) -> dict[str, tuple[float, float] | None]:
+    """:func:`com_window` (x) of the stance left when each hand of ``state`` lets go."""
+    return {
+        c.limb: com_window([o for o in state.contacts if o is not c], mass)
+        for c in state.contacts
+        if c.limb.endswith("hand")
+    }
+
+
+def _fmt(w) -> str:
+    return "none" if w is None else f"[{w[0]:.3f}, {w[1]:.3f}]"
+
+
+def main(argv=None) -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--plan", default=None, help="analyse this brlv-plan/1 file")
+    ap.add_argument("--scene", default="vertical_ladder")
+    ap.add_argument("--robot", default="talos")
+    ap.add_argument("--torque-scale", type=float, default=None)
+    ap.add_argument("--max-time", type=float, default=120.0, help="planning budget [s]")
+    ap.add_argument("--scene-param", action="append", default=[], metavar="KEY=VALUE")
+    args = ap.parse_args(argv)
+    if args.plan:
+        from planner.plan_io import load_plan
+
+        p = load_plan(args.plan)
+        print(f"{args.plan}: {p.robot.name}, {len(p.states)} states")
+    else:
+        from planner.robot import load_robot
+        from planner.sequencer import SequencerConfig, plan
+        from scenes import make_scene
+
+        params = {}
+        for item in args.scene_param:
+            key, sep, value = item.partition("=")
+            if not sep:
+                raise SystemExit(f"--scene-param {item!r}: must be KEY=VALUE")
+            try:
+                params[key] = json.loads(value)
+            except json.JSONDecodeError:
+                params[key] = value
+        scene = make_scene(args.scene, **params)
+        ts = args.torque_scale or scene.planner.get("torque_scale", 0.4)
+        cfg = SequencerConfig(max_time=args.max_time)
+        res = plan(scene, load_robot(args.robot, ts), config=cfg)
+        p = res.plan if res.success else res.partial
+        print(f"{args.scene} {args.robot} x{ts}: success={res.success}, {res.stats.states} states")
+        print(f"stop: {res.reason}")
+    mass = p.robot.mass
+    for i, s in enumerate(p.states):
+        limbs = {c.limb for c in s.contacts}
+        if len(limbs) < 4:
+            continue
+        feet_x = max(c.position[0] for c in s.contacts if c.limb.endswith("foot"))
+        wins = "  ".join(f"release {k}: {_fmt(w)}" for k, w in release_windows(s, mass).items())
+        print(f"{i:3d} {s.phase:8s} com_x {s.com[0]:.3f}  feet_x {feet_x:.3f}  {wins}")
+
+
+if __name__ == "__main__":
+    main()
