@@ -10,8 +10,8 @@ whatever the posture; inside it, feasibility still depends on the torques and on
 the IK reaches that CoM without collisions.
 
 Plans a scene (default: the vertical ladder) and prints, for every state with both hands and
-both feet in contact, the state's CoM x, the feet's contact x and the CoM-x window of each
-hand's release. Run: ``.venv/bin/python bench/bench_release_budget.py [--robot g1]
+both feet in contact, the state's CoM x, the feet's contact x, its own CoM-x window and that
+of each limb's release. Run: ``.venv/bin/python bench/bench_release_budget.py [--robot g1]
 [--torque-scale X] [--max-time S] [--scene-param KEY=VALUE ...] [--plan plan.json]``
 (``--plan``: analyse a saved ``brlv-plan/1`` file instead of planning).
 """
@@ -92,11 +92,9 @@ def com_window(
 
 
 def release_windows(state, mass: float) -> dict[str, tuple[float, float] | None]:
-    """:func:`com_window` (x) of the stance left when each hand of ``state`` lets go."""
+    """:func:`com_window` (x) of the stance left when each limb of ``state`` lets go."""
     return {
-        c.limb: com_window([o for o in state.contacts if o is not c], mass)
-        for c in state.contacts
-        if c.limb.endswith("hand")
+        c.limb: com_window([o for o in state.contacts if o is not c], mass) for c in state.contacts
     }
 
 
@@ -145,8 +143,9 @@ def main(argv=None) -> None:
         if len(limbs) < 4:
             continue
         feet_x = max(c.position[0] for c in s.contacts if c.limb.endswith("foot"))
-        wins = "  ".join(f"release {k}: {_fmt(w)}" for k, w in release_windows(s, mass).items())
-        print(f"{i:3d} {s.phase:8s} com_x {s.com[0]:.3f}  feet_x {feet_x:.3f}  {wins}")
+        wins = "  ".join(f"-{k}: {_fmt(w)}" for k, w in release_windows(s, mass).items())
+        own = _fmt(com_window(s.contacts, mass))
+        print(f"{i:3d} {s.phase:8s} com_x {s.com[0]:.3f} feet_x {feet_x:.3f} all {own} {wins}")
 
 
 if __name__ == "__main__":

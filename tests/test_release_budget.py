@@ -65,8 +65,11 @@ def test_a_hand_ahead_lets_the_com_go_behind_the_feet():
     assert lo < -0.05 - 0.01 and hi >= 0.05
     state = SimpleNamespace(contacts=(*feet, hand))
     wins = budget.release_windows(state, MASS)
-    assert set(wins) == {"right_hand"}
+    assert set(wins) == {"left_foot", "right_foot", "right_hand"}
     assert wins["right_hand"] == pytest.approx((-0.05, 0.05), abs=1e-7)
+    # one foot (F_max_z 500 N) and the hand (F_max along the wall 0.3 x 50 + 50 = 65 N)
+    # cannot carry 569 N
+    assert wins["left_foot"] is None and wins["right_foot"] is None
 
 
 def test_bad_arguments_are_named():
