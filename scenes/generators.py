@@ -392,11 +392,12 @@ def vertical_ladder(
     alpha 1.4, beta 1.0, gamma 1.0, tau_max 0.7 x.
 
     Robot size: ``ladder_distance`` [m] (start stance to the rungs' axis) defaults to a
-    Talos-sized 0.45 m. The Unitree G1 (1.32 m) needs a nearer ladder: at 0.45 m it grasps
-    rung 5, puts its right foot on rung 1 and then cannot release the floor foot (7 states,
-    backtracking exhausted); at 0.40 m it climbs the 5 rungs at tau_max 0.7 x (70 states, 18
-    backtracks, ~20 s measured; 0.35 m: 82 states, 7 backtracks; both with its CoM 0-1 cm
-    behind the soles' centres). Rung spacing and foothold sizes stay the paper's.
+    Talos-sized 0.45 m. The Unitree G1 (1.32 m) needs a nearer ladder. Measured at tau_max
+    0.7 x (states, backtracks, plan time): 0.35 m 82 / 7 / 15 s, 0.38 m 76 / 32 / 26 s,
+    0.40 m 70 / 18 / 20 s, 0.42 m 58 / 6 / 12 s, all 5 rungs up; at 0.43-0.45 m its left hand
+    is never placed, the right foot goes to rung 1 and the floor foot's remove fails (7
+    states, backtracking exhausted). On the ladder the G1 keeps its CoM 0-6 cm behind the
+    soles' centres (Talos: 20 cm). Rung spacing and foothold sizes stay the paper's.
     """
     params = dict(locals())
     rung_spacing = _positive("rung_spacing", rung_spacing)

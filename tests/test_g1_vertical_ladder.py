@@ -1,10 +1,11 @@
 """The Unitree G1 climbs the vertical ladder 5 rungs (issue 4) on a ladder sized for it.
 
 The generator's default ``ladder_distance`` (0.45 m from the start stance to the rungs) is
-sized for Talos. On it the G1 (1.32 m, 33 kg) puts both hands on rung 5 and its right foot
-on rung 1, then cannot release the floor foot (measured: 7 states, backtracking exhausted).
-With the ladder at 0.40 m it climbs at the paper's tau_max = 0.7 x (measured: 70 states, 18
-backtracks, about 20 s; 0.35 m: 82 states / 7 backtracks; 1.0 x at 0.40 m: 70 / 2).
+sized for Talos. On it the G1 (1.32 m, 33 kg) places its right hand on rung 5 and its right
+foot on rung 1, then cannot release the floor foot (measured: 7 states, backtracking
+exhausted; the same at 0.43 and 0.44 m). With the ladder at 0.40 m, the middle of the
+measured working range 0.35-0.42 m, it climbs at the paper's tau_max = 0.7 x (measured: 70
+states, 18 backtracks, about 20 s; 1.0 x: 70 states, 2 backtracks).
 """
 
 from __future__ import annotations
