@@ -391,6 +391,14 @@ def vertical_ladder(
     Goal: CoM rise of ``climb_steps * rung_spacing`` (the paper climbs 5 rungs).
     TFM (paper Fig. 8): mu 0.3, mu_z 0.1, l 0.05, hands F0 = (50 50 50 10 10 10); planner
     alpha 1.4, beta 1.0, gamma 1.0, tau_max 0.7 x.
+
+    Robot size: ``ladder_distance`` [m] (start stance to the rungs' axis) defaults to a
+    Talos-sized 0.45 m. The Unitree G1 (1.32 m) needs a nearer ladder. Measured at tau_max
+    0.7 x (states, backtracks, plan time): 0.35 m 82 / 7 / 15 s, 0.38 m 76 / 32 / 26 s,
+    0.40 m 70 / 18 / 20 s, 0.42 m 58 / 6 / 12 s, all 5 rungs up; at 0.43-0.45 m its left hand
+    is never placed, the right foot goes to rung 1 and the floor foot's remove fails (7
+    states, backtracking exhausted). On the ladder the G1 keeps its CoM 0-6 cm behind the
+    soles' centres (Talos: 20 cm). Rung spacing and foothold sizes stay the paper's.
     """
     params = dict(locals())
     rung_spacing = _positive("rung_spacing", rung_spacing)
