@@ -155,6 +155,11 @@ class ExecutorConfig:
             step-ladder plan a swing ended 43 mm from its rail with the base 2 cm off and
             tilted 0.06 rad. Needs the CoM balance (``balance_omega > 0``: measured state).
         hand_servo_damping: ``l`` [m^2] of ``hand_servo``.
+        sole_boxes: feet whose URDF collision is only corner spheres (G1) get the box those
+            spheres span (:func:`planner.pybullet_world.sole_box_urdf`); Talos's mesh feet are
+            unchanged. Without it a G1 foot on a step-ladder tread, heel overhanging, stood
+            on its two toe spheres alone, 8.5 cm ahead of the planned CoP range, and slipped
+            40 mm as it was loaded (0.6 x plan, right foot on step 1; 1.5 mm with the box).
     """
 
     timestep: float = 1e-3
@@ -177,6 +182,7 @@ class ExecutorConfig:
     torsional_friction: bool = True
     hand_servo: bool = True
     hand_servo_damping: float = 1e-4
+    sole_boxes: bool = True
 
 
 @dataclass(frozen=True)
@@ -374,7 +380,9 @@ class Executor:
     def __init__(self, robot: Robot, bodies: Sequence = (), config: ExecutorConfig | None = None):
         self.robot = robot
         self.config = config or ExecutorConfig()
-        self.world = PyBulletWorld(robot, bodies, timestep=self.config.timestep)
+        self.world = PyBulletWorld(
+            robot, bodies, timestep=self.config.timestep, sole_boxes=self.config.sole_boxes
+        )
         self.client = self.world.client
         self.rid = self.world.robot_id
         self._joints = list(self.world.joint_indices)

@@ -105,6 +105,95 @@ class Proximity:
         return f"Proximity({self.distance:+.4f} m, {self.link!r} <-> {self.other!r})"
 
 
+_LINK = r'<link\s+name="{}"\s*>(.*?)</link>'
+_COLLISION = re.compile(r"<collision>(.*?)</collision>", re.S)
+_SPHERE = re.compile(r'<sphere\s+radius="([^"]+)"\s*/>')
+_XYZ = re.compile(r'<origin\s+xyz="([^"]+)"')
+
+
+_ANY_LINK = re.compile(r'<link\s+name="([^"]+)"\s*(?:/>|>(.*?)</link>)', re.S)
+_INERTIAL = (
+    '<inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="{m}"/>'
+    '<inertia ixx="{i}" ixy="0" ixz="0" iyy="{i}" iyz="0" izz="{i}"/></inertial>'
+)
+
+
+def massless_inertials(text: str, mass: float = 1e-2, inertia: float = 1.0) -> str:
+    """URDF ``text`` with an explicit inertial of ``mass`` on every link that has none.
+
+    PyBullet gives a link without ``<inertial>`` a mass of 1 kg and an inertia of 1 kg m^2
+    (its "No inertial data for link, using mass=1" warning), where Pinocchio gives it none:
+    G1's sensor frames (``imu_in_torso``, ``imu_in_pelvis``, ``d435_link``, ``mid360_link``)
+    added 4 kg to its 33 kg in the simulation, 3 kg of it on the torso and head, which the
+    planned torques do not carry (0.6 x step-ladder plan: a left-hand swing saturated the
+    waist pitch and missed its rail by 118 mm; made, within 27 mm, without the extra mass).
+    The masses are corrected, the inertia is PyBullet's default kept: with 1e-3 kg m^2 on
+    ``imu_in_pelvis`` the pelvis (PyBullet's base) was light enough that both hip pitches
+    saturated within 10 ms of standing still under the executor's joint PD; 0.1 kg m^2 was
+    stable. Talos's URDF has an inertial on every link (unchanged).
+
+    Args:
+        text: URDF text (links inside XML comments are skipped).
+        mass: mass [kg] given to such links (PyBullet needs a positive one on a child link).
+        inertia: diagonal inertia [kg m^2] given to them.
+    """
+    block = _INERTIAL.format(m=f"{mass:g}", i=f"{inertia:g}")
+    comments = [(m.start(), m.end()) for m in re.finditer(r"<!--.*?-->", text, re.S)]
+    out, last = [], 0
+    for m in _ANY_LINK.finditer(text):
+        inside = any(a <= m.start() < b for a, b in comments)
+        if inside or "<inertial" in (m.group(2) or ""):
+            continue
+        out.append(text[last : m.start()])
+        out.append(f'<link name="{m.group(1)}">{block}{m.group(2) or ""}</link>')
+        last = m.end()
+    out.append(text[last:])
+    return "".join(out)
+
+
+def sole_box_urdf(text: str, link: str) -> str:
+    """URDF ``text`` with ``link``'s collision spheres replaced by the box that spans them.
+
+    G1's soles are four 5 mm spheres at the corners (heel x = -0.05 m, toe x = 0.12 m in the
+    ankle roll link): on a step-ladder tread, whose front edge lies under the middle of the
+    planned foothold (the heel overhangs), only the toe spheres touched it in PyBullet, so the
+    whole support was a line 8.5 cm in front of the contact frame, outside the CoP range
+    ``l_x`` the planner used, and the loaded foot tipped about it (0.6 x plan, right foot
+    loaded on step 1: 40 mm slip; 1.5 mm with the box). A box is the
+    flat sole those spheres stand for: it rests on the tread's edge as a real sole does.
+    Links with any collision other than spheres, or without collisions, are left unchanged.
+
+    Args:
+        text: URDF text.
+        link: name of the foot link.
+    """
+    m = re.search(_LINK.format(re.escape(link)), text, re.S)
+    if m is None:
+        return text
+    body = m.group(1)
+    cols = _COLLISION.findall(body)
+    if not cols:
+        return text
+    pts, radii = [], []
+    for col in cols:
+        sphere, xyz = _SPHERE.search(col), _XYZ.search(col)
+        if sphere is None:  # a mesh, box or cylinder: a real sole shape, keep it
+            return text
+        pts.append([float(v) for v in xyz.group(1).split()] if xyz else [0.0, 0.0, 0.0])
+        radii.append(float(sphere.group(1)))
+    pts, r = np.array(pts), max(radii)
+    lo, hi = pts.min(axis=0) - r, pts.max(axis=0) + r
+    c, size = (lo + hi) / 2, hi - lo
+    box = (
+        f'<collision><origin xyz="{c[0]:.6g} {c[1]:.6g} {c[2]:.6g}" rpy="0 0 0"/>'
+        f'<geometry><box size="{size[0]:.6g} {size[1]:.6g} {size[2]:.6g}"/></geometry>'
+        "</collision>"
+    )
+    new_body = re.sub(r"\s*<collision>.*?</collision>", "", body, flags=re.S)
+    new_body = new_body.rstrip() + "\n    " + box + "\n  "
+    return text[: m.start(1)] + new_body + text[m.end(1) :]
+
+
 class PyBulletWorld:
     """A PyBullet copy of a robot and its scene bodies, with its own physics client.
 
@@ -113,6 +202,9 @@ class PyBulletWorld:
         bodies: static scene bodies (boxes and cylinders), world frame.
         gui: open PyBullet's GUI instead of ``p.DIRECT`` (needs a display).
         timestep: physics timestep [s] (only used if the world is stepped).
+        sole_boxes: a foot link whose collision geometry is only spheres gets one box
+            spanning them instead (:func:`sole_box_urdf`; G1); feet with meshes (Talos) are
+            unchanged. For simulating contacts, not for checking the planner's collisions.
 
     Attributes:
         robot: the robot profile.
@@ -130,8 +222,10 @@ class PyBulletWorld:
         *,
         gui: bool = False,
         timestep: float = 1e-3,
+        sole_boxes: bool = False,
     ):
         self.robot = robot
+        self.sole_boxes = bool(sole_boxes)
         self.bodies: tuple[Body, ...] = tuple(bodies)
         self.client = -1
         self.client = p.connect(p.GUI if gui else p.DIRECT)
@@ -166,6 +260,11 @@ class PyBulletWorld:
             )
 
         text = _PACKAGE_URI.sub(resolve, text)
+        text = massless_inertials(text)
+        if self.sole_boxes:
+            for lb in self.robot.limbs.values():
+                if lb.kind == "foot":
+                    text = sole_box_urdf(text, lb.parent_link)
         flags = p.URDF_USE_INERTIA_FROM_FILE | p.URDF_USE_SELF_COLLISION
         # PyBullet reads the meshes while loading, so the copy is removed right after.
         with tempfile.TemporaryDirectory(prefix="brlv_urdf_") as tmp:
