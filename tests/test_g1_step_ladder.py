@@ -21,10 +21,15 @@ from planner.sequencer import SequencerConfig, plan
 from planner.verify import check_state
 from scenes import make_scene
 
-G1_STEP_LADDER = dict(base_distance=0.10, tread_width=0.40, rail_y=0.24, hand_y=0.15)
-"""Generator keywords of the G1-sized step ladder: rails 9 cm nearer (the arm's reach from
-the start stance), treads 0.40 m wide instead of 0.60 m and rails at y = +-0.24 m (G1's
-shoulders are at y = +-0.10 m), tread hand holds at y = +-0.15 m (inside the narrower tread)."""
+G1_STEP_LADDER = dict(
+    base_distance=0.10, tread_width=0.40, rail_y=0.24, hand_y=0.15, foot_setback=0.05
+)
+"""Generator keywords of the G1-sized step ladder: the ladder's foot at 0.10 m instead of 0.42 m
+(the perpendicular distance of the shoulders to the rails' line is then 0.50 m, G1's arm 0.47
+m), treads 0.40 m wide instead of 0.60 m and rails at y = +-0.24 m instead of +-0.33 m (G1's
+shoulders are at y = +-0.10 m, Talos's at +-0.16 m), tread hand holds at y = +-0.15 m (inside
+the narrower tread), footholds 5 cm behind the tread's front edge instead of 3.5 cm (G1's
+0.18 m sole then ends at the tread's back edge; its heel overhangs 4 cm)."""
 
 
 @pytest.fixture(scope="module")
