@@ -154,7 +154,11 @@ class ExecutorConfig:
             the grasp is made. Without it the base's drift moved the hand: on the 0.6 x
             step-ladder plan a swing ended 43 mm from its rail with the base 2 cm off and
             tilted 0.06 rad. Needs the CoM balance (``balance_omega > 0``: measured state).
-        hand_servo_damping: ``l`` [m^2] of ``hand_servo``.
+        hand_servo_damping: ``l`` [m^2] of ``hand_servo`` and ``foot_servo``.
+        foot_servo: the same correction for a swinging foot's leg, until the end of the
+            motion (its landing). Without it, on the G1-sized step ladder at 0.4 x, the right
+            foot's swing onto step 2 (6.1 s) landed 21 mm from its foothold, the executor's
+            landing limit being 20 mm.
         sole_boxes: feet whose URDF collision is only corner spheres (G1) get the box those
             spheres span (:func:`planner.pybullet_world.sole_box_urdf`); Talos's mesh feet are
             unchanged. Without it a G1 foot on a step-ladder tread, heel overhanging, stood
@@ -182,6 +186,7 @@ class ExecutorConfig:
     torsional_friction: bool = True
     hand_servo: bool = True
     hand_servo_damping: float = 1e-4
+    foot_servo: bool = True
     sole_boxes: bool = True
 
 
@@ -629,7 +634,12 @@ class Executor:
         landed = False
         landing = np.nan  # swing limb's distance from its target at the end of the motion
         closing = traj.swing_target is not None and robot.limb(traj.swing_limb).kind == "hand"
-        servo = _HandServo(robot, traj, cfg) if closing and cfg.hand_servo else None
+        swing_foot = traj.swing_target is not None and not closing
+        servo = (
+            _SwingServo(robot, traj, cfg)
+            if (closing and cfg.hand_servo) or (swing_foot and cfg.foot_servo)
+            else None
+        )
         for step in range(-n_settle, n_motion + n_after + 1):
             t = step * dt
             tc = min(max(t, 0.0), traj.duration)
@@ -762,9 +772,9 @@ class Executor:
         )
 
 
-class _HandServo:
-    """Joint-target corrections that keep a swinging hand on its planned world pose
-    (``ExecutorConfig.hand_servo``)."""
+class _SwingServo:
+    """Joint-target corrections that keep a swinging limb on its planned world pose, through
+    the limb's own joints (``ExecutorConfig.hand_servo``, ``foot_servo``)."""
 
     def __init__(self, robot: Robot, traj: Trajectory, cfg: ExecutorConfig):
         m = robot.model

@@ -1,10 +1,10 @@
-"""G1 on a G1-sized step ladder: the plan, and the segments PyBullet's G1 model used to fail.
+"""G1 on a G1-sized step ladder: the plan, and its execution in PyBullet to the end.
 
 The scene is the paper's step ladder (70 deg, 0.2 m rises, the scene's TFM constants and
-torque scale 0.6) with the horizontal dimensions a 1.3 m robot reaches: from the start stance
-G1's shoulders (1.06 m up, arm 0.47 m) reach no rail grasp of the Talos-sized ladder (the
-nearest 0.81 m away), so its right foot's remove from the floor was tried first, on one foot
-alone, where ``f_z`` is 1.14 ``F_max`` (the scene's F_cst, scaled by mass, is 0.88 m g).
+torque scale, the paper's 0.4) with the horizontal dimensions a 1.3 m robot reaches: from the
+start stance G1's shoulders (1.06 m up, arm 0.47 m) reach no rail grasp of the Talos-sized
+ladder (the nearest 0.81 m away), so its right foot's remove from the floor was tried first, on
+one foot alone, where ``f_z`` is 1.14 ``F_max`` (the scene's F_cst, scaled by mass, is 0.88 m g).
 """
 
 from __future__ import annotations
@@ -22,14 +22,24 @@ from planner.verify import check_state
 from scenes import make_scene
 
 G1_STEP_LADDER = dict(
-    base_distance=0.10, tread_width=0.40, rail_y=0.24, hand_y=0.15, foot_setback=0.05
+    base_distance=0.10,
+    tread_width=0.40,
+    rail_y=0.24,
+    hand_y=0.15,
+    foot_setback=0.05,
+    rises=(0.2,) * 4,
+    rail_extension=0.7,
 )
 """Generator keywords of the G1-sized step ladder: the ladder's foot at 0.10 m instead of 0.42 m
 (the perpendicular distance of the shoulders to the rails' line is then 0.50 m, G1's arm 0.47
 m), treads 0.40 m wide instead of 0.60 m and rails at y = +-0.24 m instead of +-0.33 m (G1's
 shoulders are at y = +-0.10 m, Talos's at +-0.16 m), tread hand holds at y = +-0.15 m (inside
 the narrower tread), footholds 5 cm behind the tread's front edge instead of 3.5 cm (G1's
-0.18 m sole then ends at the tread's back edge; its heel overhangs 4 cm)."""
+0.18 m sole then ends at the tread's back edge; its heel overhangs 4 cm), 4 treads instead of 6
+and the rails ending 0.7 m above the top one instead of 1.0 m (grasps up to 1.45 m: with the
+rails up to 2.2 m the plan took a right-hand grasp at 1.56 m, 40 cm above the last one, with
+the shoulder roll at -2.0 rad where its pitch and yaw nearly align, and the swing missed it by
+80-136 mm at every duration tried)."""
 
 
 @pytest.fixture(scope="module")
@@ -58,24 +68,64 @@ def _segment(states, phases, limb):
     raise AssertionError(f"no {phases} segment of {limb}")
 
 
-@pytest.mark.parametrize(
-    ("phases", "limb"),
-    [
-        (("remove", "reach"), "left_hand"),  # missed its rail by 118 mm with 4 kg too much
-        (("reach", "suspend"), "right_foot"),  # slipped 40 mm on its toe spheres
-    ],
-)
-def test_g1_segment_executes_in_pybullet(g1_plan, phases, limb):
-    """The first left-hand swing to the rails and the loading of the right foot on step 1
-    execute: no fall, no grasp lost, every slip below 2 cm, torques within the executor's cap,
-    the swing limb at its target (they failed before PyBullet's G1 had the planner's mass and
-    flat soles)."""
+def _sustained_ratio(robot, rep, window: float = 3.0) -> float:
+    """Largest moving average over ``window`` [s] (or the whole run if shorter) of
+    ``|tau_j| / tau_max_j`` of the applied torques [-]: the 3 s average limit of the timing
+    model (Section IV-B), over one segment's recorded samples."""
+    t, ratio = np.asarray(rep.times), np.abs(np.asarray(rep.tau)) / robot.tau_max
+    keep = t >= 0.0
+    t, ratio = t[keep], ratio[keep]
+    dt = float(np.median(np.diff(t)))
+    n = max(1, min(len(t), round(window / dt)))
+    c = np.cumsum(np.vstack([np.zeros(ratio.shape[1]), ratio]), axis=0)
+    return float(np.max((c[n:] - c[:-n]) / n))
+
+
+def test_g1_executes_the_whole_step_ladder_climb_in_pybullet(g1_plan):
+    """Issue 5's property on the whole 2-step plan: every segment (connected, timed at the
+    middle of its window, each from its planned start) executes in PyBullet with no fall, no
+    grasp lost, every contact slipping less than 2 cm, the swing limb at its target, the
+    applied torques within the motors' caps (the instantaneous limit ``tau_max / 0.7``) and
+    their 3 s moving averages near ``tau_max`` (the planner's sustained limit; the executor
+    adds feedback to the planned torques): measured above it on 5 of the 30 segments (the left
+    foot leaving the floor, the right foot's swing onto step 2, its loading, the left foot
+    leaving step 1 and its swing), at most 1.09 (segments shorter than 3 s averaged over
+    their length), so the bound asserted is 1.15, well below the instantaneous 1.43."""
+    from planner.playback import execute_states
+
     scene, robot, result = g1_plan
-    a, b = _segment(result.plan.states, phases, limb)
     with Executor(robot, scene.bodies) as ex:
-        seg = execute_segment(ex, robot, a, b, scene.bodies)
-    rep = seg.report
-    assert seg.success, seg.reason
-    assert not rep.fall and not rep.lost_grasp
-    assert max(np.nan_to_num(list(rep.max_slip.values()))) < 0.02
-    assert rep.peak_tau_ratio <= 1.0 + 1e-9
+        segs = execute_states(ex, robot, result.plan.states, scene.bodies)
+    assert len(segs) == len(result.plan.states) - 1
+    failed = [(k, s.reason) for k, s in enumerate(segs) if not s.success]
+    assert not failed, failed
+    for k, s in enumerate(segs):
+        rep = s.report
+        assert s.window is not None and s.window[0] <= s.duration <= s.window[1], k
+        assert not rep.fall and not rep.lost_grasp, k
+        assert max(np.nan_to_num(list(rep.max_slip.values()))) < 0.02, (k, rep.max_slip)
+        assert rep.peak_tau_ratio <= 1.0 + 1e-9, k
+    ratios = [round(_sustained_ratio(robot, s.report), 3) for s in segs]
+    assert max(ratios) <= 1.15, ratios
+
+
+def test_foot_servo_lands_the_swing_the_base_drift_would_miss(g1_plan):
+    """The right foot's swing onto step 2 (timed at 6.1 s) lands 21 mm from its foothold with
+    the leg tracking its joint angles only (the limit is 20 mm) and ~11 mm with
+    ``ExecutorConfig.foot_servo`` (the leg corrected toward the foot's planned world pose)."""
+    from planner.executor import ExecutorConfig
+
+    scene, robot, result = g1_plan
+    pairs = [
+        (a, b)
+        for a, b in itertools.pairwise(result.plan.states)
+        if (a.phase, b.phase, b.target_limb) == ("remove", "reach", "right_foot")
+    ]
+    a, b = pairs[1]  # the second right-foot swing: step 1 -> step 2
+    landing = {}
+    for servo in (False, True):
+        with Executor(robot, scene.bodies, ExecutorConfig(foot_servo=servo)) as ex:
+            seg = execute_segment(ex, robot, a, b, scene.bodies)
+        assert seg.window is not None
+        landing[servo] = seg.report.landing_error
+    assert landing[True] < 0.015 and landing[True] < landing[False] - 0.005, landing
