@@ -12,7 +12,8 @@ Run: ``.venv/bin/python bench/bench_planner.py [--rock-seeds 3] [--max-time 300]
 [--max-backtracks B] [--max-states S] [--robot g1] [--scene-param KEY=VALUE ...]``
 (``--torque-scale`` overrides every scene's tau_max factor; the next ones override the
 selector's reach filter and the sequencer's budgets; ``--scene-param`` values are read as
-JSON, else kept as strings, and go to every scene's generator, e.g.
+JSON, else as YAML scalars (:func:`scenes.params.parse_params`), and go to every scene's
+generator, e.g.
 ``--scenes vertical_ladder --robot g1 --scene-param ladder_distance=0.4``). A summary line
 per scene gives the success rate over its runs (e.g. the rock walls' seeds).
 """
@@ -20,13 +21,13 @@ per scene gives the success rate over its runs (e.g. the rock walls' seeds).
 from __future__ import annotations
 
 import argparse
-import json
 from collections import Counter
 from dataclasses import replace
 
 from planner.robot import load_robot
 from planner.sequencer import SequencerConfig, default_selector, plan
 from scenes import make_scene
+from scenes.params import parse_params
 
 #: The paper's (states, seconds) per scene.
 PAPER = {
@@ -76,17 +77,6 @@ def run(
     }
 
 
-def _scene_param(item: str) -> tuple[str, object]:
-    """``KEY=VALUE`` -> ``(KEY, VALUE)``, the value read as JSON if it parses, else a string."""
-    key, sep, value = item.partition("=")
-    if not sep or not key:
-        raise argparse.ArgumentTypeError(f"--scene-param {item!r}: must be KEY=VALUE")
-    try:
-        return key, json.loads(value)
-    except json.JSONDecodeError:
-        return key, value
-
-
 def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--rock-seeds", type=int, default=2, help="rock walls with seeds 0..k-1")
@@ -101,14 +91,13 @@ def main(argv=None) -> None:
     ap.add_argument("--robot", default="talos", help="robot profile (talos, g1)")
     ap.add_argument(
         "--scene-param",
-        type=_scene_param,
         action="append",
         default=[],
         metavar="KEY=VALUE",
         help="generator parameter for every scene (repeatable)",
     )
     args = ap.parse_args(argv)
-    extra = dict(args.scene_param)
+    extra = parse_params(args.scene_param)
     cfg = SequencerConfig(max_time=args.max_time)
     oc = {
         k: v

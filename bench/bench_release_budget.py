@@ -19,18 +19,14 @@ of each limb's release. Run: ``.venv/bin/python bench/bench_release_budget.py [-
 from __future__ import annotations
 
 import argparse
-import json
 from collections.abc import Sequence
 
 import numpy as np
+import pinocchio as pin
 from scipy.optimize import linprog
 
 from planner.contact import ContactState
 from planner.robot import GRAVITY
-
-
-def _skew(p: np.ndarray) -> np.ndarray:
-    return np.array([[0.0, -p[2], p[1]], [p[2], 0.0, -p[0]], [-p[1], p[0], 0.0]])
 
 
 def com_window(
@@ -67,7 +63,7 @@ def com_window(
     for i, c in enumerate(contacts):
         R, p = c.rotation, c.position
         A_eq[:3, 6 * i : 6 * i + 3] = R
-        A_eq[3:, 6 * i : 6 * i + 3] = _skew(p) @ R
+        A_eq[3:, 6 * i : 6 * i + 3] = pin.skew(p) @ R
         A_eq[3:, 6 * i + 3 : 6 * i + 6] = R
     A_eq[3, 6 * k + 1] = -weight  # (c x (0, 0, -W))_x = -W c_y
     A_eq[4, 6 * k] = weight  # (c x (0, 0, -W))_y = W c_x
@@ -120,17 +116,9 @@ def main(argv=None) -> None:
         from planner.robot import load_robot
         from planner.sequencer import SequencerConfig, plan
         from scenes import make_scene
+        from scenes.params import parse_params
 
-        params = {}
-        for item in args.scene_param:
-            key, sep, value = item.partition("=")
-            if not sep:
-                raise SystemExit(f"--scene-param {item!r}: must be KEY=VALUE")
-            try:
-                params[key] = json.loads(value)
-            except json.JSONDecodeError:
-                params[key] = value
-        scene = make_scene(args.scene, **params)
+        scene = make_scene(args.scene, **parse_params(args.scene_param))
         ts = args.torque_scale or scene.planner.get("torque_scale", 0.4)
         cfg = SequencerConfig(max_time=args.max_time)
         res = plan(scene, load_robot(args.robot, ts), config=cfg)

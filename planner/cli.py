@@ -254,6 +254,7 @@ def plan_main(argv=None) -> int:
 
     from planner.sequencer import SequencerConfig, plan
     from scenes import SCENES, make_scene
+    from scenes.params import parse_params
 
     ap = argparse.ArgumentParser(prog="brlv-plan", description=plan_main.__doc__.split("\n")[0])
     ap.add_argument("--scene", default="step_ladder", choices=SCENES)
@@ -296,7 +297,7 @@ def plan_main(argv=None) -> int:
     args = ap.parse_args(argv)
     console = Console(width=110)
     try:
-        params = _scene_params(args.scene_param)
+        params = parse_params(args.scene_param)
         for flag, value in (
             ("--max-states", args.max_states),
             ("--max-backtracks", args.max_backtracks),
@@ -374,19 +375,6 @@ def plan_main(argv=None) -> int:
     if args.execute and out_plan is not None and len(out_plan.states) > 1:
         executed = _execute_plan(console, robot, scene, out_plan, args.out)
     return 0 if result.success and executed else 1
-
-
-def _scene_params(items: list[str]) -> dict:
-    """``KEY=VALUE`` strings as generator keywords (values parsed as YAML scalars)."""
-    import yaml
-
-    out = {}
-    for item in items:
-        key, sep, value = item.partition("=")
-        if not sep or not key.strip():
-            raise InvalidInput("--scene-param", item, "must be KEY=VALUE")
-        out[key.strip()] = yaml.safe_load(value)
-    return out
 
 
 def _execute_plan(console, robot, scene, plan_, out: Path) -> bool:

@@ -10,8 +10,9 @@ is reported with the parameter's name instead of a traceback from inside the gen
 from __future__ import annotations
 
 import inspect
+import json
 import math
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from numbers import Integral, Real
 from typing import Any
 
@@ -71,3 +72,25 @@ def check_params(scene: str, generator: Callable[..., Any], params: Mapping[str,
                 _finite_number(f"{field}[{i}]", v, integer=False)
         elif isinstance(default, str) and not isinstance(value, str):
             raise InvalidInput(field, value, "must be a string")
+
+
+def parse_params(items: Iterable[str], flag: str = "--scene-param") -> dict[str, Any]:
+    """``KEY=VALUE`` strings (command lines) as generator keywords: each value read as JSON,
+    else as a YAML scalar (``.nan``, ``true``, a bare word stays a string), for
+    :func:`check_params` to judge.
+
+    Raises:
+        InvalidInput: an item without ``=`` or without a key (``field`` is ``flag``).
+    """
+    import yaml
+
+    out: dict[str, Any] = {}
+    for item in items:
+        key, sep, value = item.partition("=")
+        if not sep or not key.strip():
+            raise InvalidInput(flag, item, "must be KEY=VALUE")
+        try:
+            out[key.strip()] = json.loads(value)
+        except json.JSONDecodeError:
+            out[key.strip()] = yaml.safe_load(value)
+    return out

@@ -58,3 +58,15 @@ def test_plan_command_names_a_bad_scene_param(tmp_path, capsys, item, words):
     for w in words:
         assert w in err
     assert not out.exists() or not any(out.iterdir())
+
+
+def test_parse_params_reads_json_then_yaml_scalars():
+    """Command-line ``KEY=VALUE`` items: JSON where it parses (``1e-3`` a float), else a YAML
+    scalar (``.nan``, a bare word a string); an item without ``=`` is named."""
+    from scenes.params import parse_params
+
+    got = parse_params(["a=1e-3", "b=[0.2, 0.2]", "c=.nan", "d=wall", "e=true"])
+    assert got["a"] == 1e-3 and got["b"] == [0.2, 0.2] and got["d"] == "wall" and got["e"] is True
+    assert got["c"] != got["c"]  # NaN, for check_params to refuse
+    with pytest.raises(InvalidInput, match="--scene-param"):
+        parse_params(["foot_y"])
