@@ -7,7 +7,9 @@ import pinocchio as pin
 import pytest
 
 from planner.contact import ContactState, TFMLimits, scale_f_cst
+from planner.ik import _touched_bodies, collision_checker
 from planner.robot import load_robot
+from planner.verify import check_state
 
 
 @pytest.fixture(scope="session")
@@ -30,6 +32,18 @@ def stance_at(robot, q, limbs, limits=None):
         M = data.oMf[robot.limb(name).frame_id]
         out.append(ContactState(name, M.translation.copy(), M.rotation.copy(), lim))
     return out
+
+
+def assert_states_check(robot, bodies, states, clearance: float = 1.5e-3) -> None:
+    """Every state passes :func:`planner.verify.check_state` (RNEA equilibrium, torques,
+    Eq. 3, contact poses, |BRLV| <= 1), is flagged feasible, and keeps ``clearance`` [m] to
+    ``bodies`` and to itself (a contact's distal links against its own surface excepted)."""
+    checker = collision_checker(robot, tuple(bodies))
+    for s in states:
+        chk = check_state(robot, s.q, s.contacts, s.wrenches, s.tau)
+        assert chk.ok() and s.feasible, (s, chk)
+        ignore = _touched_bodies(checker, s.contacts, 0.01)
+        assert checker.min_clearance(s.q, ignore).value >= -clearance, s
 
 
 @pytest.fixture

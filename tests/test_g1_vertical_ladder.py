@@ -12,11 +12,10 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from conftest import assert_states_check
 
-from planner.ik import _touched_bodies, collision_checker
 from planner.robot import load_robot
 from planner.sequencer import SequencerConfig, plan
-from planner.verify import check_state
 from scenes import make_scene
 
 #: Rungs 0.40 m from the start stance [m]: the G1-sized ladder (generator default 0.45 m).
@@ -52,12 +51,7 @@ def test_every_state_passes_the_independent_checks(g1_climb):
     scene, res = g1_climb
     p = res.plan if res.success else res.partial
     assert p is not None, res.reason
-    checker = collision_checker(p.robot, tuple(scene.bodies))
-    for s in p.states:
-        chk = check_state(p.robot, s.q, s.contacts, s.wrenches, s.tau)
-        assert chk.ok() and s.feasible, (s, chk)
-        ignore = _touched_bodies(checker, s.contacts, 0.01)
-        assert checker.min_clearance(s.q, ignore).value >= -1.5e-3, s
+    assert_states_check(p.robot, scene.bodies, p.states)
 
 
 def _poses(state, but: str | None) -> dict:

@@ -7,8 +7,8 @@ import time
 
 import numpy as np
 import pytest
+from conftest import assert_states_check
 
-from planner.ik import _touched_bodies, collision_checker
 from planner.plan_io import load_plan, save_plan
 from planner.robot import LIMBS, load_robot
 from planner.sequencer import PlanResult, SequencerConfig, plan
@@ -187,13 +187,8 @@ def test_step_ladder_climb_states_pass_the_independent_checks(climb_run):
     1 mm tolerance (scene bodies and self; a contact's distal links against its surface
     excepted)."""
     scene, res = climb_run
-    robot = res.plan.robot
-    checker = collision_checker(robot, tuple(scene.bodies))
-    for s in res.plan.states:
-        chk = check_state(robot, s.q, s.contacts, s.wrenches, s.tau)
-        assert chk.ok() and s.feasible and s.brlv_max <= 1.0 + 1e-6, (s, chk)
-        ignore = _touched_bodies(checker, s.contacts, 0.01)
-        assert checker.min_clearance(s.q, ignore).value >= -1.5e-3, s
+    assert_states_check(res.plan.robot, scene.bodies, res.plan.states)
+    assert all(s.brlv_max <= 1.0 + 1e-6 for s in res.plan.states)
 
 
 @pytest.fixture(scope="module")
@@ -217,12 +212,7 @@ def test_car_entry_puts_both_feet_on_the_car_floor(car_run):
     feet = [states[-1].contact(f) for f in ("right_foot", "left_foot")]
     assert all(c is not None and scene.candidate(c.label).kind == "car_floor" for c in feet)
     assert "sill" in {r.kind for r in res.stats.transitions}
-    checker = collision_checker(res.plan.robot, tuple(scene.bodies))
-    for s in states:
-        chk = check_state(res.plan.robot, s.q, s.contacts, s.wrenches, s.tau)
-        assert chk.ok() and s.feasible, (s, chk)
-        ignore = _touched_bodies(checker, s.contacts, 0.01)
-        assert checker.min_clearance(s.q, ignore).value >= -1.5e-3, s
+    assert_states_check(res.plan.robot, scene.bodies, states)
 
 
 @pytest.fixture(scope="module")
@@ -253,12 +243,7 @@ def test_vertical_ladder_feet_step_onto_rungs_with_the_ball_of_the_foot(vladder_
     assert p is not None, res.reason
     feet = {t.candidate for t in res.stats.transitions if t.limb.endswith("foot")}
     assert any(scene.candidate(n).kind == "rung" for n in feet), res.stats.transitions
-    checker = collision_checker(p.robot, tuple(scene.bodies))
-    for s in p.states:
-        chk = check_state(p.robot, s.q, s.contacts, s.wrenches, s.tau)
-        assert chk.ok() and s.feasible, (s, chk)
-        ignore = _touched_bodies(checker, s.contacts, 0.01)
-        assert checker.min_clearance(s.q, ignore).value >= -1.5e-3, s
+    assert_states_check(p.robot, scene.bodies, p.states)
 
 
 def _column_blocked(scene, point, normal, clearance=0.1) -> bool:
