@@ -113,6 +113,15 @@ class BRLV:
         return out
 
     @cached_property
+    def element_names(self) -> tuple[str, ...]:
+        """Names matching :attr:`elements`: the joint names, then ``"<limb>.<component>"``
+        (``COMPONENTS``) of each limb."""
+        names = list(self.joint_names)
+        for lb in self.limbs.values():
+            names += [f"{lb.limb}.{c}" for c in COMPONENTS]
+        return tuple(names)
+
+    @cached_property
     def norm(self) -> float:
         """The BRLV norm (module docstring) [-] (computed once)."""
         s = float(self.tau_all @ self.tau_all)

@@ -142,7 +142,7 @@ import numpy as np
 import pinocchio as pin
 from scipy.interpolate import CubicSpline
 
-from planner.brlv import BRLV, COMPONENTS
+from planner.brlv import BRLV
 from planner.collision import body_shape, distance_request, robot_shapes
 from planner.contact import ContactState
 from planner.exceptions import InfeasibleStance, InvalidInput, PlannerError
@@ -904,12 +904,9 @@ def lift_off(
 def _largest_element(brlv: BRLV) -> tuple[float, str]:
     """``(max |BRLV| [-], its name)``: a joint name, or ``"<limb>.<component>"`` for a
     contact force or moment (normalised by its F_max)."""
-    names = list(brlv.joint_names)
-    for lb in brlv.limbs.values():
-        names += [f"{lb.limb}.{c}" for c in COMPONENTS]
     e = np.abs(brlv.elements)
     j = int(np.argmax(e))
-    return float(e[j]), names[j]
+    return float(e[j]), brlv.element_names[j]
 
 
 # -- dynamic wrench QP ------------------------------------------------------------------------

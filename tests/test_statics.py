@@ -238,3 +238,17 @@ def test_kept_contact_blocks_follow_the_contacts(talos, double_support):
     assert not np.allclose(qp.problem.G, first.problem.G)
     np.testing.assert_array_equal(qp.stacked, np.vstack((qp.problem.G, qp.problem.A)))
     assert np.shares_memory(qp.stacked, qp.problem.G)
+
+
+def test_brlv_element_names_match_the_elements(talos):
+    """``BRLV.element_names`` names ``elements`` in order: the elements above 1 under those
+    names are exactly :meth:`BRLV.above_one`'s."""
+    from planner.robot import load_robot
+
+    weak = load_robot("talos", torque_scale=0.02)
+    q = np.array(weak.q_reference)
+    b = optimize_brlv(weak, q, stance_at(weak, q, ["right_foot", "left_foot"]), "daqp").brlv
+    assert len(b.element_names) == len(b.elements) == weak.nu + 6 * len(b.limbs)
+    over = {n: v for n, v in zip(b.element_names, b.elements, strict=True) if abs(v) > 1 + 1e-6}
+    expected = {(n if k == "joint" else f"{k}.{n}"): v for k, n, v in b.above_one()}
+    assert over == expected and over
