@@ -68,17 +68,16 @@ def _segment(states, phases, limb):
     raise AssertionError(f"no {phases} segment of {limb}")
 
 
-def _sustained_ratio(robot, rep, window: float = 3.0) -> float:
-    """Largest moving average over ``window`` [s] (or the whole run if shorter) of
-    ``|tau_j| / tau_max_j`` of the applied torques [-]: the 3 s average limit of the timing
-    model (Section IV-B), over one segment's recorded samples."""
-    t, ratio = np.asarray(rep.times), np.abs(np.asarray(rep.tau)) / robot.tau_max
+def _sustained_ratio(robot, rep) -> float:
+    """Largest 3 s moving average of the applied torques over ``tau_max`` [-], as the timing
+    model defines it (:func:`planner.connector.moving_average`, the whole segment when it is
+    shorter), over one segment's recorded samples from the start of its motion."""
+    from planner.connector import moving_average
+
+    t = np.asarray(rep.times)
     keep = t >= 0.0
-    t, ratio = t[keep], ratio[keep]
-    dt = float(np.median(np.diff(t)))
-    n = max(1, min(len(t), round(window / dt)))
-    c = np.cumsum(np.vstack([np.zeros(ratio.shape[1]), ratio]), axis=0)
-    return float(np.max((c[n:] - c[:-n]) / n))
+    _, avg = moving_average(t[keep], np.asarray(rep.tau)[keep])
+    return float(np.max(np.abs(avg) / robot.tau_max))
 
 
 def test_g1_executes_the_whole_step_ladder_climb_in_pybullet(g1_plan):
