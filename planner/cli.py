@@ -392,7 +392,16 @@ def _execute_plan(console, robot, scene, plan_, out: Path) -> bool:
     with console.status("executing in PyBullet..."), Executor(robot, scene.bodies, cfg) as ex:
         segs = execute_states(ex, robot, plan_.states, scene.bodies)
     table = Table(title="execution in PyBullet (each segment from its planned start)")
-    for col in ("segment", "limb", "window (s)", "executed (s)", "result", "max slip (mm)"):
+    for col in (
+        "segment",
+        "limb",
+        "window (s)",
+        "executed (s)",
+        "result",
+        "max slip (mm)",
+        "|tau|/tau_inst",
+        "|avg 3 s|/tau_max",
+    ):
         table.add_column(col)
     frames = []
     for k, seg in enumerate(segs):
@@ -406,6 +415,8 @@ def _execute_plan(console, robot, scene, plan_, out: Path) -> bool:
             f"{seg.duration:.2f}",
             "ok" if seg.success else seg.reason,
             f"{slip * 1e3:.1f}",
+            f"{rep.peak_tau_ratio:.2f}" if rep else "-",
+            f"{rep.peak_average_ratio:.2f}" if rep else "-",
         )
         if rep is not None:
             frames += list(rep.frames)

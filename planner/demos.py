@@ -117,6 +117,7 @@ def first_step_main(argv=None) -> int:
         "success",
         "max slip (mm)",
         "peak |tau|/tau_inst",
+        "peak |avg 3 s|/tau_max",
     ):
         table.add_column(col)
     frames, report, ok = [], [], True
@@ -126,7 +127,7 @@ def first_step_main(argv=None) -> int:
             ok &= seg.success
             if rep is None:  # the path could not be built
                 table.add_row(f"{seg.start_phase} -> {seg.end_phase}", "-", "-", "-",
-                              f"no ({seg.reason})", "-", "-")  # fmt: skip
+                              f"no ({seg.reason})", "-", "-", "-")  # fmt: skip
                 continue
             frames += list(rep.frames)
             slip = max(rep.max_slip.values(), default=0.0)
@@ -139,6 +140,7 @@ def first_step_main(argv=None) -> int:
                 "yes" if rep.success else f"no ({rep.reason})",
                 f"{slip * 1e3:.1f}",
                 f"{rep.peak_tau_ratio:.2f}",
+                f"{rep.peak_average_ratio:.2f}",
             )
             report.append(
                 {

@@ -108,7 +108,7 @@ import pybullet as p
 
 from planner.brlv import compute_brlv
 from planner.collision import DISTAL_JOINTS
-from planner.connector import Trajectory, instantaneous_robot
+from planner.connector import AVERAGE_WINDOW, Trajectory, instantaneous_robot
 from planner.contact import ContactState
 from planner.exceptions import InvalidInput
 from planner.pybullet_world import Camera, PyBulletWorld
@@ -164,6 +164,13 @@ class ExecutorConfig:
             unchanged. Without it a G1 foot on a step-ladder tread, heel overhanging, stood
             on its two toe spheres alone, 8.5 cm ahead of the planned CoP range, and slipped
             40 mm as it was loaded (0.6 x plan, right foot on step 1; 1.5 mm with the box).
+        average_limit: the motors also keep the connector's sustained limit: the mean of each
+            joint's applied torque over the trailing ``planner.connector.AVERAGE_WINDOW``
+            (3 s) stays within ``tau_max`` (:class:`AverageLimiter`, like a drive's thermal
+            protection; the history before the motion is the start key pose's torques held).
+            Without it the executor's feedback, added to planned torques whose 3 s average
+            is within ``tau_max``, took the G1's waist pitch to 1.09 ``tau_max`` on the
+            G1-sized step ladder at 0.4 x (5 of 30 segments above 1.0).
     """
 
     timestep: float = 1e-3
@@ -188,6 +195,7 @@ class ExecutorConfig:
     hand_servo_damping: float = 1e-4
     foot_servo: bool = True
     sole_boxes: bool = True
+    average_limit: bool = True
 
 
 @dataclass(frozen=True)
@@ -205,6 +213,10 @@ class ExecutionReport:
         landing_error: distance [m] of the swing limb's contact frame from its target at the
             end of the motion (``nan`` without a swing limb or after a fall).
         peak_tau_ratio: ``max |tau_applied| / tau_inst`` over time and joints [-].
+        peak_average_ratio: ``max |avg_3s(tau_applied)| / tau_max`` over time and joints [-]:
+            the trailing 3 s mean of the applied torques at every physics step, the history
+            before the start being the start key pose's torques (:class:`AverageLimiter`,
+            also when ``average_limit`` is off).
         saturation: fraction of recorded samples with some joint at its torque limit [-].
         peak_brlv: largest measured ``max |BRLV|`` [-].
         sim_time: simulated time [s]; wall_time: wall time of the run [s].
@@ -227,6 +239,7 @@ class ExecutionReport:
     max_slip: dict
     landing_error: float
     peak_tau_ratio: float
+    peak_average_ratio: float
     saturation: float
     peak_brlv: float
     sim_time: float
@@ -256,6 +269,7 @@ class ExecutionReport:
             "max_slip": {k: float(v) for k, v in self.max_slip.items()},
             "landing_error": None if np.isnan(self.landing_error) else self.landing_error,
             "peak_tau_ratio": self.peak_tau_ratio,
+            "peak_average_ratio": self.peak_average_ratio,
             "saturation": self.saturation,
             "peak_brlv": self.peak_brlv,
             "sim_time": self.sim_time,
@@ -272,7 +286,8 @@ class ExecutionReport:
         slip = max(self.max_slip.values(), default=0.0)
         return (
             f"ExecutionReport(success={self.success}, reason={self.reason!r}, "
-            f"max slip={slip * 1e3:.1f} mm, peak |tau|/tau_max={self.peak_tau_ratio:.2f}, "
+            f"max slip={slip * 1e3:.1f} mm, peak |tau|/tau_inst={self.peak_tau_ratio:.2f}, "
+            f"peak |avg_3s|/tau_max={self.peak_average_ratio:.2f}, "
             f"saturation={self.saturation:.2f}, RTF={self.real_time_factor:.2f})"
         )
 
@@ -610,6 +625,7 @@ class Executor:
                 robot, traj, cfg.balance_omega, hands=cfg.balance_hands, headroom=headroom
             )
         dt = cfg.timestep
+        sustained = AverageLimiter(robot.tau_max, traj.start.tau, dt)
         n_settle = round(cfg.settle / dt)
         n_motion = round(traj.duration / dt)
         n_after = round(cfg.hold_after / dt)
@@ -662,6 +678,7 @@ class Executor:
             if balance is not None:
                 tau += balance.torques(q, v, i0 if a < 0.5 else i0 + 1)
             tau = np.clip(tau, -tau_max, tau_max)
+            tau = sustained.apply(tau, tau_max if cfg.average_limit else None)
             p.setJointMotorControlArray(
                 self.rid, self._joints, p.TORQUE_CONTROL, forces=tau.tolist(), physicsClientId=c
             )
@@ -756,6 +773,7 @@ class Executor:
             max_slip=max_slip,
             landing_error=landing,
             peak_tau_ratio=float(ratio.max()),
+            peak_average_ratio=sustained.peak_ratio,
             saturation=float(np.mean(np.any(ratio >= 1.0 - 1e-9, axis=1))),
             peak_brlv=float(np.max(arrays[-1])),
             sim_time=(len(range(-n_settle, n_motion + n_after + 1))) * dt,
@@ -770,6 +788,62 @@ class Executor:
             contact_limbs=tuple(limbs),
             frames=tuple(frames),
         )
+
+
+class AverageLimiter:
+    """The sustained torque limit of the motors: the trailing mean of each joint's applied
+    torque over ``window`` [s] kept within ``tau_max`` [N m] (``ExecutorConfig.
+    average_limit``), the definition of :func:`planner.connector.moving_average`, sampled at
+    every physics step.
+
+    Of the torques ``tau_k`` asked at step ``k`` (within the instantaneous limit
+    ``tau_inst``), each joint gets the one nearest within ``|S + tau_k| <= N tau_max``, ``S``
+    the sum of the ``N - 1`` previous applied torques, ``N = window / dt``. Before the first
+    step the joints are taken to have held ``tau_start`` for the whole window (the start key
+    pose's static torques: the plan's distribution, within ``tau_max`` for a BRLV-feasible
+    pose). The interval meets ``[-tau_inst, tau_inst]`` whenever the previous window's mean
+    was within ``tau_max`` (then ``|S| <= N tau_max + tau_inst``); after a window above it
+    (a ``tau_start`` above ``tau_max``) the joint gets the instantaneous limit's end nearest
+    to it.
+
+    Args:
+        tau_max: sustained limit per joint [N m], (nu,).
+        tau_start: torques [N m] held before the first step, (nu,).
+        dt: physics step [s].
+        window: averaging window [s].
+    """
+
+    def __init__(
+        self,
+        tau_max: np.ndarray,
+        tau_start: np.ndarray,
+        dt: float,
+        window: float = AVERAGE_WINDOW,
+    ):
+        self.n = max(1, round(window / dt))
+        self.tau_max = np.asarray(tau_max, dtype=float)
+        self._ring = np.tile(np.asarray(tau_start, dtype=float), (self.n, 1))
+        self._sum = self._ring.sum(axis=0)
+        self._k = 0
+        self.peak_ratio = float(np.max(np.abs(self._sum) / (self.n * self.tau_max)))
+
+    def apply(self, tau: np.ndarray, tau_inst: np.ndarray | None) -> np.ndarray:
+        """The torques [N m] to apply at this step, recorded in the window (``peak_ratio``
+        updated with the new window's mean): ``tau`` unchanged when ``tau_inst`` is ``None``;
+        otherwise the nearest torques within the average limit, and within the instantaneous
+        limit ``tau_inst`` [N m] (nearest to the average limit where the two do not meet:
+        only after a window above ``tau_max``)."""
+        rest = self._sum - self._ring[self._k]  # the N - 1 previous torques
+        if tau_inst is not None:
+            bound = self.n * self.tau_max
+            tau = np.minimum(np.maximum(tau, -bound - rest), bound - rest)
+            tau = np.clip(tau, -tau_inst, tau_inst)
+        self._sum = rest + tau
+        self._ring[self._k] = tau
+        self._k = (self._k + 1) % self.n
+        ratio = float(np.max(np.abs(self._sum) / (self.n * self.tau_max)))
+        self.peak_ratio = max(self.peak_ratio, ratio)
+        return tau
 
 
 class _SwingServo:
@@ -831,4 +905,12 @@ def write_gif(frames: Sequence[np.ndarray], path: str | Path, fps: float = 20.0)
     return path
 
 
-__all__ = ["ComBalance", "ExecutionReport", "Executor", "ExecutorConfig", "execute", "write_gif"]
+__all__ = [
+    "AverageLimiter",
+    "ComBalance",
+    "ExecutionReport",
+    "Executor",
+    "ExecutorConfig",
+    "execute",
+    "write_gif",
+]

@@ -136,3 +136,27 @@ def test_plan_command_budgets_and_lift_off_check(tmp_path, capsys, monkeypatch):
     assert plan_main([*base, "--skip-failed-removes", "--out", str(tmp_path)]) == 2
     assert [c.lift_off_check for c in seen] == [False, True, False]
     assert [c.skip_failed_removes for c in seen] == [False, False, True]
+
+
+def test_plan_command_executes_the_plan_in_pybullet(tmp_path, capsys):
+    """``--execute`` connects, times and executes the (partial) plan: the table, the GIF, the
+    JSON report (one entry per segment, each within the motors' instantaneous and 3 s average
+    limits) and the planned-vs-measured plot; the exit status counts the execution."""
+    from planner.cli import plan_main
+
+    base = ["--scene", "step_ladder", "--torque-scale", "1.0", "--no-pictures"]
+    code = plan_main([*base, "--max-states", "3", "--execute", "--out", str(tmp_path)])
+    out = capsys.readouterr().out
+    assert code == 1  # the 3-state budget ends the plan before the goal
+    plan = load_plan(tmp_path / "plan.json")
+    segs = json.loads((tmp_path / "execution.json").read_text())
+    assert len(segs) == len(plan.states) - 1 >= 1
+    n_ok = sum(s["success"] for s in segs)
+    assert f"executed {n_ok}/{len(segs)} segments" in out and "|avg 3 s|/tau_max" in out
+    for s in segs:
+        ex = s["execution"]
+        assert ex["peak_tau_ratio"] <= 1.0 + 1e-9 and ex["peak_average_ratio"] <= 1.0 + 1e-9
+        assert s["success"] == (s["window"] is not None and ex["success"])
+    frames = iio.imread(tmp_path / "execution.gif", index=None)
+    assert frames.shape[0] > 2 and frames.std() > 5
+    assert iio.imread(tmp_path / "execution.png").std() > 5

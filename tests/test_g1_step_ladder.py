@@ -61,22 +61,31 @@ def test_g1_climbs_the_g1_sized_step_ladder_plan(g1_plan):
         assert check_state(robot, s.q, s.contacts, s.wrenches, s.tau).ok(), (s.phase, s.target_limb)
 
 
-def _segment(states, phases, limb):
-    for a, b in itertools.pairwise(states):
-        if (a.phase, b.phase) == phases and b.target_limb == limb:
-            return a, b
-    raise AssertionError(f"no {phases} segment of {limb}")
+def _segment(states, phases, limb, occurrence=0):
+    """The ``occurrence``-th pair of consecutive states with these phases moving ``limb``."""
+    pairs = [
+        (a, b)
+        for a, b in itertools.pairwise(states)
+        if (a.phase, b.phase) == phases and b.target_limb == limb
+    ]
+    assert len(pairs) > occurrence, f"no {phases} segment {occurrence} of {limb}"
+    return pairs[occurrence]
 
 
-def _sustained_ratio(robot, rep) -> float:
-    """Largest 3 s moving average of the applied torques over ``tau_max`` [-], as the timing
-    model defines it (:func:`planner.connector.moving_average`, the whole segment when it is
-    shorter), over one segment's recorded samples from the start of its motion."""
-    from planner.connector import moving_average
+def _recorded_average_ratio(robot, tau_start, rep) -> float:
+    """Largest trailing 3 s mean of the recorded applied torques over ``tau_max`` [-]
+    (:func:`planner.connector.moving_average`), the signal being the start key pose's torques
+    held for 3 s before the motion, then the samples recorded from its start (every 10 ms):
+    the executor's definition (``ExecutionReport.peak_average_ratio``, 1 kHz), recomputed;
+    ``tau_start``: the start key pose's torques [N m]."""
+    from planner.connector import AVERAGE_WINDOW, moving_average
 
     t = np.asarray(rep.times)
     keep = t >= 0.0
-    _, avg = moving_average(t[keep], np.asarray(rep.tau)[keep])
+    dt = float(t[1] - t[0])
+    n = round(AVERAGE_WINDOW / dt)
+    tau = np.concatenate([np.tile(tau_start, (n, 1)), np.asarray(rep.tau)[keep]])
+    _, avg = moving_average(dt * np.arange(len(tau)), tau)
     return float(np.max(np.abs(avg) / robot.tau_max))
 
 
@@ -85,11 +94,9 @@ def test_g1_executes_the_whole_step_ladder_climb_in_pybullet(g1_plan):
     middle of its window, each from its planned start) executes in PyBullet with no fall, no
     grasp lost, every contact slipping less than 2 cm, the swing limb at its target, the
     applied torques within the motors' caps (the instantaneous limit ``tau_max / 0.7``) and
-    their 3 s moving averages near ``tau_max`` (the planner's sustained limit; the executor
-    adds feedback to the planned torques): measured above it on 5 of the 30 segments (the left
-    foot leaving the floor, the right foot's swing onto step 2, its loading, the left foot
-    leaving step 1 and its swing), at most 1.09 (segments shorter than 3 s averaged over
-    their length), so the bound asserted is 1.15, well below the instantaneous 1.43."""
+    the trailing 3 s mean of the applied torques within ``tau_max`` (the sustained limit,
+    which the executor's motors keep, ``ExecutorConfig.average_limit``): by the executor's
+    own measure at 1 kHz, and recomputed from the recorded 100 Hz samples (within 1%)."""
     from planner.playback import execute_states
 
     scene, robot, result = g1_plan
@@ -104,8 +111,32 @@ def test_g1_executes_the_whole_step_ladder_climb_in_pybullet(g1_plan):
         assert not rep.fall and not rep.lost_grasp, k
         assert max(np.nan_to_num(list(rep.max_slip.values()))) < 0.02, (k, rep.max_slip)
         assert rep.peak_tau_ratio <= 1.0 + 1e-9, k
-    ratios = [round(_sustained_ratio(robot, s.report), 3) for s in segs]
-    assert max(ratios) <= 1.15, ratios
+        assert rep.peak_average_ratio <= 1.0 + 1e-9, k
+    starts = result.plan.states[:-1]
+    ratios = [
+        round(_recorded_average_ratio(robot, a.tau, s.report), 3)
+        for a, s in zip(starts, segs, strict=True)
+    ]
+    assert max(ratios) <= 1.01, ratios
+
+
+def test_the_motors_keep_the_sustained_limit_the_feedback_breaks(g1_plan):
+    """The left foot's remove from step 1 (suspend -> remove, timed at 3.66 s, its planned 3 s
+    average 0.99 ``tau_max`` on the waist pitch): without ``ExecutorConfig.average_limit`` the
+    executor's feedback takes the waist pitch's trailing 3 s mean to 1.08 ``tau_max``; with it
+    the mean stays within ``tau_max`` and the segment still succeeds (slip 5.5 mm instead of
+    3.5 mm)."""
+    from planner.executor import ExecutorConfig
+
+    scene, robot, result = g1_plan
+    a, b = _segment(result.plan.states, ("suspend", "remove"), "left_foot", occurrence=1)
+    peak = {}
+    for limit in (False, True):
+        with Executor(robot, scene.bodies, ExecutorConfig(average_limit=limit)) as ex:
+            seg = execute_segment(ex, robot, a, b, scene.bodies)
+        assert seg.success, (limit, seg.reason)
+        peak[limit] = seg.report.peak_average_ratio
+    assert peak[False] > 1.03 and peak[True] <= 1.0 + 1e-9, peak
 
 
 def test_foot_servo_lands_the_swing_the_base_drift_would_miss(g1_plan):
@@ -115,12 +146,8 @@ def test_foot_servo_lands_the_swing_the_base_drift_would_miss(g1_plan):
     from planner.executor import ExecutorConfig
 
     scene, robot, result = g1_plan
-    pairs = [
-        (a, b)
-        for a, b in itertools.pairwise(result.plan.states)
-        if (a.phase, b.phase, b.target_limb) == ("remove", "reach", "right_foot")
-    ]
-    a, b = pairs[1]  # the second right-foot swing: step 1 -> step 2
+    # the second right-foot swing: step 1 -> step 2
+    a, b = _segment(result.plan.states, ("remove", "reach"), "right_foot", occurrence=1)
     landing = {}
     for servo in (False, True):
         with Executor(robot, scene.bodies, ExecutorConfig(foot_servo=servo)) as ex:
