@@ -391,18 +391,22 @@ def _execute_plan(console, robot, scene, plan_, out: Path) -> bool:
     cfg = ExecutorConfig(frame_every=100, frame_size=(320, 240), camera=cam)
     with console.status("executing in PyBullet..."), Executor(robot, scene.bodies, cfg) as ex:
         segs = execute_states(ex, robot, plan_.states, scene.bodies)
-    table = Table(title="execution in PyBullet (each segment from its planned start)")
-    for col in (
-        "segment",
-        "limb",
-        "window (s)",
-        "executed (s)",
-        "result",
-        "max slip (mm)",
-        "|tau|/tau_inst",
-        "|avg 3 s|/tau_max",
+    table = Table(
+        title="execution in PyBullet (each segment from its planned start)",
+        caption="tau/inst: peak |tau| / (tau_max / 0.7); avg 3 s/max: peak |3 s mean of tau| / "
+        "tau_max (the motors keep both)",
+    )
+    for col, wrap in (
+        ("segment", False),
+        ("limb", False),
+        ("window [s]", False),
+        ("T [s]", False),
+        ("result", True),
+        ("slip [mm]", False),
+        ("tau/inst", False),
+        ("avg 3 s/max", False),
     ):
-        table.add_column(col)
+        table.add_column(col, no_wrap=not wrap)
     frames = []
     for k, seg in enumerate(segs):
         rep = seg.report

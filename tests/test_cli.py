@@ -145,14 +145,14 @@ def test_plan_command_executes_the_plan_in_pybullet(tmp_path, capsys):
     from planner.cli import plan_main
 
     base = ["--scene", "step_ladder", "--torque-scale", "1.0", "--no-pictures"]
-    code = plan_main([*base, "--max-states", "3", "--execute", "--out", str(tmp_path)])
+    code = plan_main([*base, "--max-states", "4", "--execute", "--out", str(tmp_path)])
     out = capsys.readouterr().out
-    assert code == 1  # the 3-state budget ends the plan before the goal
+    assert code == 1  # the 4-state budget ends the plan before the goal
     plan = load_plan(tmp_path / "plan.json")
     segs = json.loads((tmp_path / "execution.json").read_text())
     assert len(segs) == len(plan.states) - 1 >= 1
     n_ok = sum(s["success"] for s in segs)
-    assert f"executed {n_ok}/{len(segs)} segments" in out and "|avg 3 s|/tau_max" in out
+    assert f"executed {n_ok}/{len(segs)} segments" in out and "avg 3 s/max" in out
     for s in segs:
         ex = s["execution"]
         assert ex["peak_tau_ratio"] <= 1.0 + 1e-9 and ex["peak_average_ratio"] <= 1.0 + 1e-9
