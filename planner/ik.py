@@ -347,6 +347,17 @@ def _layout(robot, sizes, task_weights, regularisation):
     return out
 
 
+@lru_cache(maxsize=8)
+def _actuated_limits(robot) -> tuple[np.ndarray, np.ndarray]:
+    """Lower and upper position limits [rad] of the actuated joints (nq indices 7:),
+    read-only (``model.lowerPositionLimit`` copies the whole vector at every access)."""
+    m = robot.model
+    out = (m.lowerPositionLimit[7:].copy(), m.upperPositionLimit[7:].copy())
+    for arr in out:
+        arr.setflags(write=False)
+    return out
+
+
 def _solve_step(P, g, G, h, lb, ub, solver):
     """QP step, checked; on failure a retry with non-negative ``h``, then damped least squares.
 
@@ -375,16 +386,16 @@ def _solve_step(P, g, G, h, lb, ub, solver):
                 )
         except Exception:
             x = None
-        if x is None or not np.all(np.isfinite(x)):
+        if x is None or not np.isfinite(x).all():
             continue
         tol = 1e-6
         if ((x < lb - tol) | (x > ub + tol)).any():
             continue
-        if len(hh) and np.any(G @ x > hh + tol * (1 + np.abs(hh))):
+        if len(hh) and (G @ x > hh + tol * (1 + np.abs(hh))).any():
             continue
-        return np.clip(x, lb, ub), tag
+        return np.minimum(np.maximum(x, lb), ub), tag  # = np.clip, without its overhead
     x = np.linalg.solve(P, -g)
-    return np.clip(x, lb, ub), "dls"
+    return np.minimum(np.maximum(x, lb), ub), "dls"
 
 
 def solve_ik(
@@ -488,7 +499,8 @@ def solve_ik(
     w_com, target = _check_inputs(robot, contacts, com_target, com_weights, solver)
     m = robot.model
     q = robot.check_configuration(q_init, "q_init").copy()
-    q[7:] = np.clip(q[7:], m.lowerPositionLimit[7:], m.upperPositionLimit[7:])
+    q_lo, q_hi = _actuated_limits(robot)
+    q[7:] = np.minimum(np.maximum(q[7:], q_lo), q_hi)
     checker = collision_checker(robot, bodies)
     d = checker.work_data
     _check_reach(robot, contacts, q, reach_margin, d)
@@ -515,7 +527,8 @@ def solve_ik(
     A = np.zeros((rows, nv))
     b = np.zeros(rows)
     q_ref = robot.q_reference
-    lb, ub = np.empty(len(free)), np.empty(len(free))
+    fa_q = fa + 1  # their nq indices
+    lb, ub = np.full(len(free), -trust_region), np.full(len(free), trust_region)
 
     best, since_best, message = np.inf, 0, ""
     grav_prev = grav_res = np.inf
@@ -565,9 +578,9 @@ def solve_ik(
             A[rows - n_grav :] = w_tau[:, None] * dg_dq[grav]
             b[rows - n_grav :] = -w_tau * g_q[grav]
             grav_res = float(np.linalg.norm(b[rows - n_grav :]))
-        score = max(
-            float(np.max(pos_err / position_tol, initial=0.0)),
-            float(np.max(rot_err / rotation_tol, initial=0.0)),
+        score = max(  # max(e) / tol = max(e / tol): the rounded division is monotonic
+            float(pos_err.max(initial=0.0)) / position_tol,
+            float(rot_err.max(initial=0.0)) / rotation_tol,
             com_err / com_tol if has_com else 0.0,
         )
         lin = None
@@ -615,11 +628,9 @@ def solve_ik(
         P.flat[:: len(free) + 1] += reg  # the diagonal
         g = -Wa.T @ wb
         g[6:] -= posture_weight * pin.difference(m, q, q_ref)[fa]
-        lb[:] = -trust_region
-        ub[:] = trust_region
-        qa = q[fa + 1]
-        lb[6:] = np.maximum(lb[6:], lower - qa)
-        ub[6:] = np.minimum(ub[6:], upper - qa)
+        qa = q[fa_q]
+        np.maximum(lower - qa, -trust_region, out=lb[6:])
+        np.minimum(upper - qa, trust_region, out=ub[6:])
         if check_collisions:
             if not jacobians_at_q and (
                 lin is None or lin.rows is None or lin.rows[0] != (margin, collision_gain, pinned)
@@ -637,8 +648,8 @@ def solve_ik(
         dq = np.zeros(nv)
         dq[free] = x
         q = pin.integrate(m, q, dq)
-        q[7:] = np.clip(q[7:], m.lowerPositionLimit[7:], m.upperPositionLimit[7:])
-        if np.max(np.abs(x)) < 1e-10:
+        q[7:] = np.minimum(np.maximum(q[7:], q_lo), q_hi)
+        if float(np.abs(x).max()) < 1e-10:
             message = f"stalled after {it + 1} iterations (zero step)"
             it += 1
             break
