@@ -272,14 +272,16 @@ class NearbyPairs(NamedTuple):
     n: np.ndarray  # unit normal from a to b, world, (A, 3)
 
 
+_NEXT = np.array([1, 2, 0])  # column i -> i + 1 (mod 3)
+_PREV = np.array([2, 0, 1])  # column i -> i - 1 (mod 3)
+
+
 def _cross(u: np.ndarray, v: np.ndarray) -> np.ndarray:
-    """Row-wise cross product of two (A, 3) arrays (np.cross without its overhead)."""
-    return np.column_stack(
-        [
-            u[:, 1] * v[:, 2] - u[:, 2] * v[:, 1],
-            u[:, 2] * v[:, 0] - u[:, 0] * v[:, 2],
-            u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0],
-        ]
+    """Row-wise cross product of two (A, 3) arrays, ``u_{i+1} v_{i-1} - u_{i-1} v_{i+1}``
+    per column ``i`` (np.cross's products, without its overhead; four column takes instead
+    of six slices and a stack)."""
+    return u.take(_NEXT, axis=1) * v.take(_PREV, axis=1) - u.take(_PREV, axis=1) * v.take(
+        _NEXT, axis=1
     )
 
 
@@ -442,7 +444,7 @@ class CollisionChecker:
         if self._prev is not None:
             c0, R0 = self._prev
             cos = (np.einsum("jik,jik->j", R0, R) - 1.0) / 2.0
-            angle = np.arccos(np.clip(cos, -1.0, 1.0)).take(self._frame_of_shape)
+            angle = np.arccos(np.minimum(np.maximum(cos, -1.0), 1.0)).take(self._frame_of_shape)
             dc = c - c0
             motion = self._motion
             n_s = len(c)

@@ -168,12 +168,50 @@ def _check_inputs(robot, contacts, com_target, com_weights, solver):
     return w, target
 
 
-def _check_reach(robot, contacts, q, reach_margin, d):
+class _Frames(NamedTuple):
+    """What :func:`solve_ik` reads from its contacts and soft targets alone: the targets as
+    ``pin.SE3`` (world), the limbs' contact frame ids, and per contact the limb and the
+    joint id of its first joint (the reach test)."""
+
+    targets: tuple
+    fids: tuple
+    reach: tuple  # (limb, joint id) per contact
+
+
+_FRAMES: OrderedDict = OrderedDict()
+
+
+def _frames(robot, contacts, soft_targets) -> _Frames:
+    """The :class:`_Frames` of ``contacts`` and ``soft_targets``, kept for the last few
+    (the same objects, compared with ``is``; ``ContactState`` is frozen, its arrays
+    read-only): the optimizer solves ~50 IKs on one stance."""
+    every = (*contacts, *soft_targets)
+    key = (id(robot), len(contacts), tuple(id(c) for c in every))
+    hit = _FRAMES.get(key)
+    if (
+        hit is not None
+        and hit[0] is robot
+        and all(a is b for a, b in zip(hit[1], every, strict=True))
+    ):
+        _FRAMES.move_to_end(key)
+        return hit[2]
     m = robot.model
-    pin.forwardKinematics(m, d, q)
-    for c in contacts:
-        limb = robot.limb(c.limb)
-        root = d.oMi[m.getJointId(limb.own_joints[0])].translation
+    limbs = [robot.limb(c.limb) for c in every]
+    out = _Frames(
+        tuple(pin.SE3(c.rotation, c.position) for c in every),
+        tuple(limb.frame_id for limb in limbs),
+        tuple((limb, m.getJointId(limb.own_joints[0])) for limb in limbs[: len(contacts)]),
+    )
+    _FRAMES[key] = (robot, every, out)
+    while len(_FRAMES) > 16:
+        _FRAMES.popitem(last=False)
+    return out
+
+
+def _check_reach(robot, contacts, reach, q, reach_margin, d):
+    pin.forwardKinematics(robot.model, d, q)
+    for c, (limb, joint) in zip(contacts, reach, strict=True):
+        root = d.oMi[joint].translation
         dp = c.position - root
         dist = math.sqrt(dp @ dp)
         margin = 0.1 * limb.length if reach_margin is None else reach_margin
@@ -503,14 +541,14 @@ def solve_ik(
     q[7:] = np.minimum(np.maximum(q[7:], q_lo), q_hi)
     checker = collision_checker(robot, bodies)
     d = checker.work_data
-    _check_reach(robot, contacts, q, reach_margin, d)
+    frames = _frames(robot, contacts, soft_targets)
+    _check_reach(robot, contacts, frames.reach, q, reach_margin, d)
     ignore = _touched_bodies(checker, contacts, touch_distance)
     pinned = tuple(c.limb for c in contacts) if hold_inside_margin else ()
     check_collisions = bool(checker.bodies) or self_collision
     nv = m.nv
     nc = len(contacts)
-    targets = [pin.SE3(c.rotation, c.position) for c in (*contacts, *soft_targets)]
-    fids = [robot.limb(c.limb).frame_id for c in (*contacts, *soft_targets)]
+    targets, fids = frames.targets, frames.fids
     has_com = target is not None and bool(np.any(w_com > 0))
     grav = np.asarray(gravity_joints, dtype=int)  # velocity indices
     n_grav = len(grav)
