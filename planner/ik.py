@@ -150,19 +150,32 @@ def _check_contacts(robot, contacts):
         _VALID_CONTACTS.popitem(last=False)
 
 
+@lru_cache(maxsize=16)
+def _com_weights(com_weights: tuple) -> tuple[np.ndarray, np.ndarray]:
+    """The CoM weights as a read-only array and the mask of the weighted axes (checked)."""
+    w = np.asarray(com_weights, dtype=float)
+    if w.shape != (3,) or not np.isfinite(w).all() or (w < 0).any():
+        raise InvalidInput("com_weights", com_weights, "expected 3 finite non-negative weights")
+    out = (w, w > 0)
+    for arr in out:
+        arr.setflags(write=False)
+    return out
+
+
 def _check_inputs(robot, contacts, com_target, com_weights, solver):
     _check_contacts(robot, contacts)
-    w = np.asarray(com_weights, dtype=float)
-    if w.shape != (3,) or not np.all(np.isfinite(w)) or np.any(w < 0):
-        raise InvalidInput("com_weights", com_weights, "expected 3 finite non-negative weights")
+    if isinstance(com_weights, tuple):
+        w, weighted = _com_weights(com_weights)  # the default (1, 1, 0): checked once
+    else:
+        w, weighted = _com_weights.__wrapped__(com_weights)
     target = None
     if com_target is not None:
         target = np.asarray(com_target, dtype=float)
         if target.shape != (3,):
             raise InvalidInput("com_target", com_target, "expected shape (3,)")
-        if not np.all(np.isfinite(target[w > 0])):
+        if not np.isfinite(target[weighted]).all():
             raise InvalidInput("com_target", target.tolist(), "must be finite (no NaN or inf)")
-        target = np.where(w > 0, target, 0.0)
+        target = np.where(weighted, target, 0.0)
     if solver not in SOLVERS or solver not in qpsolvers.available_solvers:
         raise SolverNotFound(solver, [s for s in SOLVERS if s in qpsolvers.available_solvers])
     return w, target
@@ -549,7 +562,7 @@ def solve_ik(
     nv = m.nv
     nc = len(contacts)
     targets, fids = frames.targets, frames.fids
-    has_com = target is not None and bool(np.any(w_com > 0))
+    has_com = target is not None and bool((w_com > 0).any())
     grav = np.asarray(gravity_joints, dtype=int)  # velocity indices
     n_grav = len(grav)
     w_tau = 1.0 / np.asarray(robot.tau_max)[grav - 6] if n_grav else np.zeros(0)
