@@ -434,7 +434,10 @@ class CollisionChecker:
         """Lower the distance bounds by the largest motion of each shape since the last call.
 
         A point within ``radius`` of a shape's bounding centre moves by at most
-        ``|delta centre| + angle * radius`` when the shape turns by ``angle`` [rad].
+        ``|delta centre| + |R - R0|_2 * radius`` when the shape's joint turns from ``R0`` to
+        ``R``, where ``|R - R0|_2 = 2 sin(angle / 2) = |R - R0|_F / sqrt(2)`` (the two equal
+        singular values of a rotation's change; below ``angle``, and from the differences
+        alone, without the rounding of an arccos near 1).
 
         Args:
             c: bounding-sphere centres [m], world, (S, 3).
@@ -443,13 +446,13 @@ class CollisionChecker:
         """
         if self._prev is not None:
             c0, R0 = self._prev
-            cos = (np.einsum("jik,jik->j", R0, R) - 1.0) / 2.0
-            angle = np.arccos(np.minimum(np.maximum(cos, -1.0), 1.0)).take(self._frame_of_shape)
+            dR = R - R0
+            turn = np.sqrt(0.5 * np.einsum("jik,jik->j", dR, dR)).take(self._frame_of_shape)
             dc = c - c0
             motion = self._motion
             n_s = len(c)
-            motion[:n_s] = np.sqrt(np.einsum("ij,ij->i", dc, dc))
-            motion[:n_s] += angle * self.shapes.radii + 1e-9
+            motion[:n_s] = np.sqrt(np.einsum("ij,ij->i", dc, dc)) + turn * self.shapes.radii
+            motion[:n_s] += 1e-9
             self._lb -= motion.take(self._pair_ga) + motion.take(self._pair_gb)
             self._unrefreshed += float(motion.max())
         self._prev = (c, R)
@@ -596,6 +599,7 @@ class CollisionChecker:
         self.gjk_calls += n_pairs
         dist = np.array(dist, dtype=float)
         lb[idx] = dist
+        witness = np.array(p1 + p2 + n).reshape(3, len(kept), 3)  # one conversion
         kept = np.array(kept, dtype=int)
         is_self = idx[kept] >= self._n_env
         b = gb[kept]
@@ -604,9 +608,9 @@ class CollisionChecker:
             np.where(is_self, b, b - len(s.shapes)),
             is_self,
             dist[kept],
-            np.array(p1).reshape(-1, 3),
-            np.array(p2).reshape(-1, 3),
-            np.array(n).reshape(-1, 3),
+            witness[0],
+            witness[1],
+            witness[2],
         )
 
     def pairs(
