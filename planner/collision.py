@@ -489,14 +489,18 @@ class CollisionChecker:
         return np.sqrt(ox * ox + oy * oy + oz * oz) + inside
 
     def _candidates(
-        self, data, ignore_limbs, activation, self_collision, gaps: bool = True
+        self, data, ignore_limbs, activation, self_collision, gaps: bool = True, moved: bool = True
     ) -> np.ndarray:
         """Indices (ascending) of the flat pairs checked whose distance lower bound is below
         ``activation`` [m], after updating the bounds to the configuration of ``data`` (by
         the shapes' motion, then, with ``gaps``, by the bounding-sphere and centre-to-body
-        gaps at this configuration)."""
-        R, c = self._joint_frames(data)
-        self._update_bounds(c, R)
+        gaps at this configuration). ``moved=False``: ``data`` holds the configuration of
+        the previous call, the bounds already are at it (its poses are not read again)."""
+        if moved or self._prev is None:
+            R, c = self._joint_frames(data)
+            self._update_bounds(c, R)
+        else:
+            c = self._prev[0]
         checked = self._checked(ignore_limbs, self_collision)
         lb = self._lb
         if not gaps or self._unrefreshed < GAP_REFRESH:
@@ -563,6 +567,7 @@ class CollisionChecker:
         ignore_limbs: IgnoreLimbs = (),
         activation: float = np.inf,
         self_collision: bool = True,
+        moved: bool = True,
     ) -> NearbyPairs:
         """The pairs of :meth:`pairs` as arrays, in the same order (environment, then self).
 
@@ -572,13 +577,16 @@ class CollisionChecker:
             activation: pairs at or beyond this distance [m] are not returned (those whose
                 distance lower bound reaches it get no GJK call).
             self_collision: also the robot's self pairs.
+            moved: ``False`` when ``data`` holds the configuration of the previous call on
+                this checker (the IK's pair search after a failed convergence check, at the
+                same iterate): the bounds are not moved again.
 
         Returns:
             Shape and body (or second shape) indices, signed distances [m], witness points
             [m] and unit normals from ``a`` to ``b``, world frame.
         """
         s = self.shapes
-        idx = self._candidates(data, ignore_limbs, activation, self_collision)
+        idx = self._candidates(data, ignore_limbs, activation, self_collision, moved=moved)
         lb = self._lb
         n_pairs = len(idx)
         ga, gb = self._pair_ga[idx], self._pair_gb[idx]

@@ -111,11 +111,14 @@ def collision_checker(robot: Robot, bodies: Sequence = ()) -> CollisionChecker:
 
 
 def clear_linearisation_caches() -> None:
-    """Forget the collision linearisations kept by :func:`solve_ik` (benchmarks call it so
-    that repeating one solve measures the work, not the cache)."""
+    """Forget the collision linearisations, task rows and passed reach tests kept by
+    :func:`solve_ik` (benchmarks call it so that repeating one solve measures the work, not
+    the cache)."""
     for checker in _CHECKERS.values():
         checker.__dict__.pop("_rows_cache", None)
         checker.__dict__.pop("_task_cache", None)
+    for *_, frames in _FRAMES.values():
+        frames.reached.clear()
 
 
 _VALID_CONTACTS: OrderedDict = OrderedDict()
@@ -183,12 +186,14 @@ def _check_inputs(robot, contacts, com_target, com_weights, solver):
 
 class _Frames(NamedTuple):
     """What :func:`solve_ik` reads from its contacts and soft targets alone: the targets as
-    ``pin.SE3`` (world), the limbs' contact frame ids, and per contact the limb and the
-    joint id of its first joint (the reach test)."""
+    ``pin.SE3`` (world), the limbs' contact frame ids, per contact the limb and the joint id
+    of its first joint (the reach test), and the ``(q.tobytes(), reach_margin)`` that passed
+    the reach test (the optimizer's line search starts several IKs from one ``q``)."""
 
     targets: tuple
     fids: tuple
     reach: tuple  # (limb, joint id) per contact
+    reached: set
 
 
 _FRAMES: OrderedDict = OrderedDict()
@@ -214,6 +219,7 @@ def _frames(robot, contacts, soft_targets) -> _Frames:
         tuple(pin.SE3(c.rotation, c.position) for c in every),
         tuple(limb.frame_id for limb in limbs),
         tuple((limb, m.getJointId(limb.own_joints[0])) for limb in limbs[: len(contacts)]),
+        set(),
     )
     _FRAMES[key] = (robot, every, out)
     while len(_FRAMES) > 16:
@@ -221,9 +227,14 @@ def _frames(robot, contacts, soft_targets) -> _Frames:
     return out
 
 
-def _check_reach(robot, contacts, reach, q, reach_margin, d):
+def _check_reach(robot, contacts, frames: _Frames, q, reach_margin, d):
+    """Raise ``UnreachableContact`` if a target lies beyond its limb's reach at ``q`` (a
+    ``q`` that passed before is not tested again)."""
+    key = (q.tobytes(), reach_margin)
+    if key in frames.reached:
+        return
     pin.forwardKinematics(robot.model, d, q)
-    for c, (limb, joint) in zip(contacts, reach, strict=True):
+    for c, (limb, joint) in zip(contacts, frames.reach, strict=True):
         root = d.oMi[joint].translation
         dp = c.position - root
         dist = math.sqrt(dp @ dp)
@@ -236,6 +247,9 @@ def _check_reach(robot, contacts, reach, q, reach_margin, d):
                 errors={c.limb: dist},
                 iterations=0,
             )
+    if len(frames.reached) > 64:
+        frames.reached.clear()
+    frames.reached.add(key)
 
 
 def _touched_bodies(checker, contacts, touch_distance):
@@ -288,10 +302,11 @@ class _Linearisation:
 
 
 def _linearisation(
-    checker, d, q, activation, ignore, self_collision, compute: bool = True
+    checker, d, q, activation, ignore, self_collision, compute: bool = True, moved: bool = True
 ) -> _Linearisation | None:
     """``checker.nearby`` at ``q`` (``d`` holds its kinematics), kept for reuse (with
-    ``compute=False`` only a kept one, else ``None``).
+    ``compute=False`` only a kept one, else ``None``; ``moved=False``: the checker's last
+    call was at ``q``, see :meth:`CollisionChecker.nearby`).
 
     The last few are kept on the checker by (``q``, arguments): the optimizer starts several
     IKs from the same ``q`` (a line search), whose first linearisation is then reused
@@ -307,7 +322,7 @@ def _linearisation(
         return hit
     if not compute:
         return None
-    pairs = checker.nearby(d, ignore, activation, self_collision)
+    pairs = checker.nearby(d, ignore, activation, self_collision, moved)
     for arr in pairs:
         arr.setflags(write=False)  # shared by the IKs that reuse it
     out = cache[key] = _Linearisation(pairs, checker.bounds())
@@ -555,7 +570,7 @@ def solve_ik(
     checker = collision_checker(robot, bodies)
     d = checker.work_data
     frames = _frames(robot, contacts, soft_targets)
-    _check_reach(robot, contacts, frames.reach, q, reach_margin, d)
+    _check_reach(robot, contacts, frames, q, reach_margin, d)
     ignore = _touched_bodies(checker, contacts, touch_distance)
     pinned = tuple(c.limb for c in contacts) if hold_inside_margin else ()
     check_collisions = bool(checker.bodies) or self_collision
@@ -635,6 +650,7 @@ def solve_ik(
             com_err / com_tol if has_com else 0.0,
         )
         lin = None
+        checked_at_q = False  # the checker's last call was at q (its smallest distance)
         if check_collisions and score <= 1.0:  # the clearance decides convergence
             lin = _linearisation(checker, d, q, activation, ignore, self_collision, False)
             if lin is None:  # no rows needed yet: the smallest distance only
@@ -642,6 +658,7 @@ def solve_ik(
                     pin.computeJointJacobians(m, d, q)
                     jacobians_at_q = True
                 clearance = checker.smallest_distance(d, ignore, activation, self_collision)
+                checked_at_q = True
             else:
                 dist = lin.pairs.dist
                 clearance = float(dist.min()) if len(dist) else np.inf
@@ -689,7 +706,9 @@ def solve_ik(
                 pin.computeJointJacobians(m, d, q)  # the search and the rows read them
                 jacobians_at_q = True
             if lin is None:
-                lin = _linearisation(checker, d, q, activation, ignore, self_collision)
+                lin = _linearisation(
+                    checker, d, q, activation, ignore, self_collision, moved=not checked_at_q
+                )
             G, h = _rows(checker, d, lin, margin, collision_gain, pinned)
             G = G[:, free]
         else:

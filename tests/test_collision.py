@@ -377,3 +377,70 @@ def test_small_steps_without_gap_refresh_find_every_close_pair(talos):
         for key, (dist, *_) in ref.items():
             assert abs(ours[key] - dist) <= 1e-9
     assert skipped > 10, skipped
+
+
+def test_cross_equals_np_cross_bit_for_bit():
+    """The row-wise cross product of the constraint rows is np.cross's, bit for bit."""
+    from planner.collision import _cross
+
+    rng = np.random.default_rng(3)
+    u, v = rng.normal(size=(50, 3)), rng.normal(size=(50, 3))
+    assert np.array_equal(_cross(u, v), np.cross(u, v))
+    assert _cross(u[:0], v[:0]).shape == (0, 3)
+
+
+def test_motion_bound_covers_every_point_of_each_bounding_sphere(talos):
+    """The motion the bounds lose per shape (|delta centre| + |R - R0|_F / sqrt(2) * radius)
+    is at least the displacement of any point fixed in the shape's joint frame within the
+    bounding radius of its centre, for small and large steps."""
+    checker = CollisionChecker(talos, _bodies())
+    s = checker.shapes
+    m = talos.model
+    d0, d1 = m.createData(), m.createData()
+    rng = np.random.default_rng(5)
+    tightest = np.inf
+    for seed, scale in ((0, 0.002), (1, 0.05), (2, 0.5), (3, 1.5)):
+        q0 = _perturbed(talos, seed, 0.3)
+        dq = rng.normal(scale=scale, size=m.nv)
+        dq[6:][talos.locked] = 0.0
+        q1 = pin.integrate(m, q0, dq)
+        pin.forwardKinematics(m, d0, q0)
+        pin.forwardKinematics(m, d1, q1)
+        checker._prev = None
+        checker._update_bounds(*reversed(checker._joint_frames(d0)))
+        checker._update_bounds(*reversed(checker._joint_frames(d1)))
+        motion = checker._motion[: len(s.shapes)]
+        for k, (j, r) in enumerate(zip(s.joints, s.radii, strict=True)):
+            u = rng.normal(size=(200, 3))
+            u *= r * rng.uniform(0, 1, (200, 1)) ** (1 / 3) / np.linalg.norm(u, axis=1)[:, None]
+            local = s.centres[k] + u  # joint frame
+            p0 = local @ d0.oMi[int(j)].rotation.T + d0.oMi[int(j)].translation
+            p1 = local @ d1.oMi[int(j)].rotation.T + d1.oMi[int(j)].translation
+            moved = np.linalg.norm(p1 - p0, axis=1).max()
+            assert moved <= motion[k], (seed, k)
+            tightest = min(tightest, motion[k] - moved)
+    assert tightest < 1e-3  # and not loose everywhere
+
+
+def test_search_after_smallest_distance_without_moving_equals_a_fresh_search(talos):
+    """nearby(moved=False) right after smallest_distance at the same configuration (the
+    IK after a failed convergence check) returns exactly what a checker searching there
+    afresh returns, along small steps with the bounds carried from call to call."""
+    m = talos.model
+    d = m.createData()
+    a, b = CollisionChecker(talos, _bodies()), CollisionChecker(talos, _bodies())
+    q = _perturbed(talos, 4, 0.3)
+    rng = np.random.default_rng(11)
+    compared = 0
+    for _ in range(25):
+        dq = rng.normal(scale=0.01, size=m.nv)
+        dq[6:][talos.locked] = 0.0
+        q = pin.integrate(m, q, dq)
+        pin.forwardKinematics(m, d, q)
+        a.smallest_distance(d, (), 0.05)
+        got = a.nearby(d, (), 0.05, moved=False)
+        expect = b.nearby(d, (), 0.05)
+        for x, y in zip(got, expect, strict=True):
+            assert np.array_equal(x, y)
+        compared += len(expect.a)
+    assert compared > 0

@@ -120,8 +120,9 @@ def test_target_out_of_reach_raises_naming_the_limb():
     """A hand target far beyond the arm's length raises UnreachableContact naming the limb."""
     robot = load_robot("talos")
     contacts = [_target(robot, "left_foot"), _target(robot, "left_hand", (0.0, 0.0, 2.0))]
-    with pytest.raises(UnreachableContact, match="left_hand"):
-        solve_ik(robot, contacts, None, robot.q_reference)
+    for _ in range(2):  # a failed reach test is not remembered as passed
+        with pytest.raises(UnreachableContact, match="left_hand"):
+            solve_ik(robot, contacts, None, robot.q_reference)
 
 
 def test_nan_inputs_raise_invalid_input_naming_the_field():
