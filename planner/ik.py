@@ -624,9 +624,10 @@ def solve_ik(
                 fMt = oMf.actInv(oMt)
                 e = pin.log6(fMt).vector
                 if k < nc:
-                    dp = oMt.translation - oMf.translation
+                    dp = contacts[k].position - oMf.translation  # = oMt.translation
                     pos_err[k] = math.sqrt(dp @ dp)  # = np.linalg.norm, without its overhead
-                    rot_err[k] = math.sqrt(e[3:] @ e[3:])
+                    w = e[3:]
+                    rot_err[k] = math.sqrt(w @ w)
                 b[6 * k : 6 * k + 6] = e
                 frame_errors.append((fid, fMt))
             if has_com:
@@ -693,7 +694,7 @@ def solve_ik(
         Wa = A[:, free] * w_rows[:, None]
         wb = b * w_rows
         P = Wa.T @ Wa
-        P.flat[:: len(free) + 1] += reg  # the diagonal
+        P.ravel()[:: len(free) + 1] += reg  # the diagonal (ravel: a view, P is contiguous)
         g = -Wa.T @ wb
         g[6:] -= posture_weight * pin.difference(m, q, q_ref)[fa]
         qa = q[fa_q]
