@@ -371,7 +371,8 @@ class CollisionChecker:
         # subtracting how far each shape may have moved since the previous call
         self._lb = np.full(len(self._pair_ga), -np.inf)
         self._motion = np.zeros(n_s + n_b)  # per geometry [m]; bodies do not move
-        self._prev: tuple[np.ndarray, np.ndarray] | None = None
+        # (centres, rotations, key) of the last call's configuration (key: see nearby)
+        self._prev: tuple[np.ndarray, np.ndarray, object] | None = None
         self._unrefreshed = np.inf  # [m] most any shape moved since the gaps were computed
         self.gjk_calls = 0
 
@@ -430,7 +431,7 @@ class CollisionChecker:
         c = (H[:, :3].reshape(-1, 4) @ self._centres_h).take(self._centre_flat)
         return H[:, :3, :3], c
 
-    def _update_bounds(self, c: np.ndarray, R: np.ndarray) -> None:
+    def _update_bounds(self, c: np.ndarray, R: np.ndarray, key: object = None) -> None:
         """Lower the distance bounds by the largest motion of each shape since the last call.
 
         A point within ``radius`` of a shape's bounding centre moves by at most
@@ -443,9 +444,10 @@ class CollisionChecker:
             c: bounding-sphere centres [m], world, (S, 3).
             R: rotations of the joints carrying shapes (:meth:`_joint_frames`), world,
                 (J, 3, 3).
+            key: the configuration's key (:meth:`nearby`), kept with the poses.
         """
         if self._prev is not None:
-            c0, R0 = self._prev
+            c0, R0, _ = self._prev
             dR = R - R0
             turn = np.sqrt(0.5 * np.einsum("jik,jik->j", dR, dR)).take(self._frame_of_shape)
             dc = c - c0
@@ -455,7 +457,7 @@ class CollisionChecker:
             motion[:n_s] += 1e-9
             self._lb -= motion.take(self._pair_ga) + motion.take(self._pair_gb)
             self._unrefreshed += float(motion.max())
-        self._prev = (c, R)
+        self._prev = (c, R, key)
 
     def bounds(self) -> tuple:
         """A copy of the distance lower bounds and of the shape poses they hold at (the
@@ -489,18 +491,19 @@ class CollisionChecker:
         return np.sqrt(ox * ox + oy * oy + oz * oz) + inside
 
     def _candidates(
-        self, data, ignore_limbs, activation, self_collision, gaps: bool = True, moved: bool = True
+        self, data, ignore_limbs, activation, self_collision, gaps: bool = True, key=None
     ) -> np.ndarray:
         """Indices (ascending) of the flat pairs checked whose distance lower bound is below
         ``activation`` [m], after updating the bounds to the configuration of ``data`` (by
         the shapes' motion, then, with ``gaps``, by the bounding-sphere and centre-to-body
-        gaps at this configuration). ``moved=False``: ``data`` holds the configuration of
-        the previous call, the bounds already are at it (its poses are not read again)."""
-        if moved or self._prev is None:
-            R, c = self._joint_frames(data)
-            self._update_bounds(c, R)
+        gaps at this configuration). With the ``key`` of the bounds' configuration
+        (:meth:`nearby`), the bounds already hold there and its poses are not read again."""
+        prev = self._prev
+        if key is not None and prev is not None and prev[2] == key:
+            c = prev[0]
         else:
-            c = self._prev[0]
+            R, c = self._joint_frames(data)
+            self._update_bounds(c, R, key)
         checked = self._checked(ignore_limbs, self_collision)
         lb = self._lb
         if not gaps or self._unrefreshed < GAP_REFRESH:
@@ -526,17 +529,20 @@ class CollisionChecker:
         ignore_limbs: IgnoreLimbs = (),
         activation: float = np.inf,
         self_collision: bool = True,
+        key: object = None,
     ) -> float:
         """The smallest distance [m] of :meth:`nearby`'s pairs (``inf`` when none is closer
         than ``activation``), equal to ``nearby(...).dist.min()``, with fewer GJK calls: the
         pairs are visited by increasing distance lower bound, and the search stops at the
         first bound at or above the smallest distance found (no witness points). The gaps
         are left out while few bounds are below ``activation`` (after a pair search, the
-        pairs below it have exact bounds and the search stops long before the others)."""
-        idx = self._candidates(data, ignore_limbs, activation, self_collision, gaps=False)
+        pairs below it have exact bounds and the search stops long before the others).
+        ``key``: as in :meth:`nearby`."""
+        idx = self._candidates(data, ignore_limbs, activation, self_collision, False, key)
         if len(idx) > SMALLEST_WITHOUT_GAPS:
-            self._prev = None  # the motion is already subtracted; now the gaps
-            idx = self._candidates(data, ignore_limbs, activation, self_collision)
+            if key is None:
+                self._prev = None  # the motion is already subtracted; now the gaps
+            idx = self._candidates(data, ignore_limbs, activation, self_collision, key=key)
         if not len(idx):
             return np.inf
         lb = self._lb
@@ -567,7 +573,7 @@ class CollisionChecker:
         ignore_limbs: IgnoreLimbs = (),
         activation: float = np.inf,
         self_collision: bool = True,
-        moved: bool = True,
+        key: object = None,
     ) -> NearbyPairs:
         """The pairs of :meth:`pairs` as arrays, in the same order (environment, then self).
 
@@ -577,16 +583,17 @@ class CollisionChecker:
             activation: pairs at or beyond this distance [m] are not returned (those whose
                 distance lower bound reaches it get no GJK call).
             self_collision: also the robot's self pairs.
-            moved: ``False`` when ``data`` holds the configuration of the previous call on
-                this checker (the IK's pair search after a failed convergence check, at the
-                same iterate): the bounds are not moved again.
+            key: an identifier of the configuration ``data`` holds (the IK passes
+                ``q.tobytes()``), or ``None``: the poses are not read again when the bounds
+                already hold at it (the last call, or :meth:`restore_bounds`, had that key;
+                the IK's first step from the configuration its last IK converged at).
 
         Returns:
             Shape and body (or second shape) indices, signed distances [m], witness points
             [m] and unit normals from ``a`` to ``b``, world frame.
         """
         s = self.shapes
-        idx = self._candidates(data, ignore_limbs, activation, self_collision, moved=moved)
+        idx = self._candidates(data, ignore_limbs, activation, self_collision, key=key)
         lb = self._lb
         n_pairs = len(idx)
         ga, gb = self._pair_ga[idx], self._pair_gb[idx]

@@ -302,18 +302,19 @@ class _Linearisation:
 
 
 def _linearisation(
-    checker, d, q, activation, ignore, self_collision, compute: bool = True, moved: bool = True
+    checker, d, q, activation, ignore, self_collision, compute: bool = True
 ) -> _Linearisation | None:
-    """``checker.nearby`` at ``q`` (``d`` holds its kinematics), kept for reuse (with
-    ``compute=False`` only a kept one, else ``None``; ``moved=False``: the checker's last
-    call was at ``q``, see :meth:`CollisionChecker.nearby`).
+    """``checker.nearby`` at ``q`` (``d`` holds its kinematics; ``q.tobytes()`` is the
+    configuration's key for the checker), kept for reuse (with ``compute=False`` only a
+    kept one, else ``None``).
 
     The last few are kept on the checker by (``q``, arguments): the optimizer starts several
     IKs from the same ``q`` (a line search), whose first linearisation is then reused
     (measured on the ladder balance: 32 of 102). The distances do not depend on the checker's
     history (:meth:`CollisionChecker.pairs`), so a reused result equals a recomputed one.
     """
-    key = (q.tobytes(), activation, tuple(ignore.items()), self_collision)
+    at = q.tobytes()
+    key = (at, activation, tuple(ignore.items()), self_collision)
     cache = checker.__dict__.setdefault("_rows_cache", OrderedDict())
     hit = cache.get(key)
     if hit is not None:
@@ -322,7 +323,7 @@ def _linearisation(
         return hit
     if not compute:
         return None
-    pairs = checker.nearby(d, ignore, activation, self_collision, moved)
+    pairs = checker.nearby(d, ignore, activation, self_collision, at)
     for arr in pairs:
         arr.setflags(write=False)  # shared by the IKs that reuse it
     out = cache[key] = _Linearisation(pairs, checker.bounds())
@@ -651,15 +652,15 @@ def solve_ik(
             com_err / com_tol if has_com else 0.0,
         )
         lin = None
-        checked_at_q = False  # the checker's last call was at q (its smallest distance)
         if check_collisions and score <= 1.0:  # the clearance decides convergence
             lin = _linearisation(checker, d, q, activation, ignore, self_collision, False)
             if lin is None:  # no rows needed yet: the smallest distance only
                 if not jacobians_at_q:
                     pin.computeJointJacobians(m, d, q)
                     jacobians_at_q = True
-                clearance = checker.smallest_distance(d, ignore, activation, self_collision)
-                checked_at_q = True
+                clearance = checker.smallest_distance(
+                    d, ignore, activation, self_collision, q.tobytes()
+                )
             else:
                 dist = lin.pairs.dist
                 clearance = float(dist.min()) if len(dist) else np.inf
@@ -707,9 +708,7 @@ def solve_ik(
                 pin.computeJointJacobians(m, d, q)  # the search and the rows read them
                 jacobians_at_q = True
             if lin is None:
-                lin = _linearisation(
-                    checker, d, q, activation, ignore, self_collision, moved=not checked_at_q
-                )
+                lin = _linearisation(checker, d, q, activation, ignore, self_collision)
             G, h = _rows(checker, d, lin, margin, collision_gain, pinned)
             G = G[:, free]
         else:

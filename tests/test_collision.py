@@ -422,25 +422,38 @@ def test_motion_bound_covers_every_point_of_each_bounding_sphere(talos):
     assert tightest < 1e-3  # and not loose everywhere
 
 
-def test_search_after_smallest_distance_without_moving_equals_a_fresh_search(talos):
-    """nearby(moved=False) right after smallest_distance at the same configuration (the
-    IK after a failed convergence check) returns exactly what a checker searching there
-    afresh returns, along small steps with the bounds carried from call to call."""
+def test_searches_at_the_key_of_the_last_call_equal_fresh_searches(talos):
+    """nearby and smallest_distance given the key of the configuration the checker's bounds
+    hold at (the last call's, or restored), which do not read the poses again, return
+    exactly what a checker without keys returns, along small steps with the bounds carried
+    from call to call and restored to an earlier configuration."""
     m = talos.model
     d = m.createData()
     a, b = CollisionChecker(talos, _bodies()), CollisionChecker(talos, _bodies())
     q = _perturbed(talos, 4, 0.3)
     rng = np.random.default_rng(11)
-    compared = 0
+    compared, saved = 0, None
     for _ in range(25):
         dq = rng.normal(scale=0.01, size=m.nv)
         dq[6:][talos.locked] = 0.0
         q = pin.integrate(m, q, dq)
         pin.forwardKinematics(m, d, q)
-        a.smallest_distance(d, (), 0.05)
-        got = a.nearby(d, (), 0.05, moved=False)
+        key = q.tobytes()
+        assert a.smallest_distance(d, (), 0.05, key=key) == b.smallest_distance(d, (), 0.05)
+        got = a.nearby(d, (), 0.05, key=key)
         expect = b.nearby(d, (), 0.05)
         for x, y in zip(got, expect, strict=True):
             assert np.array_equal(x, y)
         compared += len(expect.a)
+        if compared > 10 and saved is None:
+            saved, q_saved = a.bounds(), q.copy()
     assert compared > 0
+    a.restore_bounds(saved)  # back at q_saved, then on to q
+    pin.forwardKinematics(m, d, q_saved)
+    for x, y in zip(
+        a.nearby(d, (), 0.05, key=q_saved.tobytes()), b.nearby(d, (), 0.05), strict=True
+    ):
+        assert np.array_equal(x, y)
+    pin.forwardKinematics(m, d, q)
+    for x, y in zip(a.nearby(d, (), 0.05, key=q.tobytes()), b.nearby(d, (), 0.05), strict=True):
+        assert np.array_equal(x, y)
