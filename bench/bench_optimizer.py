@@ -4,7 +4,9 @@ Prints the median wall time of: one wrench QP per solver (3 and 4 contacts) and 
 the daqp one (build, solve with its residual checks, BRLV), one Eq. 6-7 CoM step, one IK (cold
 and warm), one optimizer evaluation (IK + QP + CoM step), the whole balance optimisation; and the
 ratio of the last to the paper's 2.7 s (14 iterations, EusLisp on a Core i7-3520M). Also the
-cost of one collision linearisation (pairs, GJK calls, constraint rows) inside the balance.
+cost of one collision linearisation (pairs, GJK calls, constraint rows) inside the balance, and a
+digest of the balance's result (its configuration, BRLV and CoM targets, bit for bit), which a
+speed-up that keeps the results leaves as it is.
 The IK's linearisation cache is cleared before every timed call (a repeated identical call
 would otherwise be served from it).
 
@@ -14,6 +16,7 @@ would otherwise be served from it).
 from __future__ import annotations
 
 import argparse
+import hashlib
 import os
 import statistics
 import time
@@ -50,6 +53,16 @@ def linearisation_cost(robot, contacts, q0, c0, bodies):
         collision_checker(robot, bodies),
         lambda: optimize_robot_state(robot, contacts, q0, bodies, com_init=c0),
     )
+
+
+def result_digest(result) -> str:
+    """First 16 hex digits of the SHA-256 of the optimizer's final configuration, BRLV
+    elements and the CoM target of every iteration (their bytes)."""
+    h = hashlib.sha256(np.asarray(result.state.q).tobytes())
+    h.update(np.asarray(result.state.brlv.elements).tobytes())
+    for record in result.history:
+        h.update(record.com_target.tobytes())
+    return h.hexdigest()[:16]
 
 
 def wrench_qp_parts(robot, q, contacts, result) -> list[tuple[str, float, str]]:
@@ -152,7 +165,8 @@ def main(argv=None) -> None:
     print(
         f"machine: {os.cpu_count()} cores; medians; result feasible={r0.feasible}, "
         f"first feasible iteration {r0.first_feasible_iteration}, "
-        f"max|BRLV| {r0.state.brlv_max:.3f}, norm {r0.state.brlv.norm:.3f}"
+        f"max|BRLV| {r0.state.brlv_max:.3f}, norm {r0.state.brlv.norm:.3f}, "
+        f"digest {result_digest(r0)}"
     )
     print(f"{'what':62s} {'median':>12s}  note")
     for name, t, note in rows:
