@@ -111,11 +111,14 @@ def collision_checker(robot: Robot, bodies: Sequence = ()) -> CollisionChecker:
 
 
 def clear_linearisation_caches() -> None:
-    """Forget the collision linearisations kept by :func:`solve_ik` (benchmarks call it so
-    that repeating one solve measures the work, not the cache)."""
+    """Forget the collision linearisations, task rows and passed reach tests kept by
+    :func:`solve_ik` (benchmarks call it so that repeating one solve measures the work, not
+    the cache)."""
     for checker in _CHECKERS.values():
         checker.__dict__.pop("_rows_cache", None)
         checker.__dict__.pop("_task_cache", None)
+    for *_, frames in _FRAMES.values():
+        frames.reached.clear()
 
 
 _VALID_CONTACTS: OrderedDict = OrderedDict()
@@ -150,30 +153,89 @@ def _check_contacts(robot, contacts):
         _VALID_CONTACTS.popitem(last=False)
 
 
+@lru_cache(maxsize=16)
+def _com_weights(com_weights: tuple) -> tuple[np.ndarray, np.ndarray]:
+    """The CoM weights as a read-only array and the mask of the weighted axes (checked)."""
+    w = np.asarray(com_weights, dtype=float)
+    if w.shape != (3,) or not np.isfinite(w).all() or (w < 0).any():
+        raise InvalidInput("com_weights", com_weights, "expected 3 finite non-negative weights")
+    out = (w, w > 0)
+    for arr in out:
+        arr.setflags(write=False)
+    return out
+
+
 def _check_inputs(robot, contacts, com_target, com_weights, solver):
     _check_contacts(robot, contacts)
-    w = np.asarray(com_weights, dtype=float)
-    if w.shape != (3,) or not np.all(np.isfinite(w)) or np.any(w < 0):
-        raise InvalidInput("com_weights", com_weights, "expected 3 finite non-negative weights")
+    if isinstance(com_weights, tuple):
+        w, weighted = _com_weights(com_weights)  # the default (1, 1, 0): checked once
+    else:
+        w, weighted = _com_weights.__wrapped__(com_weights)
     target = None
     if com_target is not None:
         target = np.asarray(com_target, dtype=float)
         if target.shape != (3,):
             raise InvalidInput("com_target", com_target, "expected shape (3,)")
-        if not np.all(np.isfinite(target[w > 0])):
+        if not np.isfinite(target[weighted]).all():
             raise InvalidInput("com_target", target.tolist(), "must be finite (no NaN or inf)")
-        target = np.where(w > 0, target, 0.0)
+        target = np.where(weighted, target, 0.0)
     if solver not in SOLVERS or solver not in qpsolvers.available_solvers:
         raise SolverNotFound(solver, [s for s in SOLVERS if s in qpsolvers.available_solvers])
     return w, target
 
 
-def _check_reach(robot, contacts, q, reach_margin, d):
+class _Frames(NamedTuple):
+    """What :func:`solve_ik` reads from its contacts and soft targets alone: the targets as
+    ``pin.SE3`` (world), the limbs' contact frame ids, per contact the limb and the joint id
+    of its first joint (the reach test), and the ``(q.tobytes(), reach_margin)`` that passed
+    the reach test (the optimizer's line search starts several IKs from one ``q``)."""
+
+    targets: tuple
+    fids: tuple
+    reach: tuple  # (limb, joint id) per contact
+    reached: set
+
+
+_FRAMES: OrderedDict = OrderedDict()
+
+
+def _frames(robot, contacts, soft_targets) -> _Frames:
+    """The :class:`_Frames` of ``contacts`` and ``soft_targets``, kept for the last few
+    (the same objects, compared with ``is``; ``ContactState`` is frozen, its arrays
+    read-only): the optimizer solves ~50 IKs on one stance."""
+    every = (*contacts, *soft_targets)
+    key = (id(robot), len(contacts), tuple(id(c) for c in every))
+    hit = _FRAMES.get(key)
+    if (
+        hit is not None
+        and hit[0] is robot
+        and all(a is b for a, b in zip(hit[1], every, strict=True))
+    ):
+        _FRAMES.move_to_end(key)
+        return hit[2]
     m = robot.model
-    pin.forwardKinematics(m, d, q)
-    for c in contacts:
-        limb = robot.limb(c.limb)
-        root = d.oMi[m.getJointId(limb.own_joints[0])].translation
+    limbs = [robot.limb(c.limb) for c in every]
+    out = _Frames(
+        tuple(pin.SE3(c.rotation, c.position) for c in every),
+        tuple(limb.frame_id for limb in limbs),
+        tuple((limb, m.getJointId(limb.own_joints[0])) for limb in limbs[: len(contacts)]),
+        set(),
+    )
+    _FRAMES[key] = (robot, every, out)
+    while len(_FRAMES) > 16:
+        _FRAMES.popitem(last=False)
+    return out
+
+
+def _check_reach(robot, contacts, frames: _Frames, q, reach_margin, d):
+    """Raise ``UnreachableContact`` if a target lies beyond its limb's reach at ``q`` (a
+    ``q`` that passed before is not tested again)."""
+    key = (q.tobytes(), reach_margin)
+    if key in frames.reached:
+        return
+    pin.forwardKinematics(robot.model, d, q)
+    for c, (limb, joint) in zip(contacts, frames.reach, strict=True):
+        root = d.oMi[joint].translation
         dp = c.position - root
         dist = math.sqrt(dp @ dp)
         margin = 0.1 * limb.length if reach_margin is None else reach_margin
@@ -185,6 +247,9 @@ def _check_reach(robot, contacts, q, reach_margin, d):
                 errors={c.limb: dist},
                 iterations=0,
             )
+    if len(frames.reached) > 64:
+        frames.reached.clear()
+    frames.reached.add(key)
 
 
 def _touched_bodies(checker, contacts, touch_distance):
@@ -239,15 +304,17 @@ class _Linearisation:
 def _linearisation(
     checker, d, q, activation, ignore, self_collision, compute: bool = True
 ) -> _Linearisation | None:
-    """``checker.nearby`` at ``q`` (``d`` holds its kinematics), kept for reuse (with
-    ``compute=False`` only a kept one, else ``None``).
+    """``checker.nearby`` at ``q`` (``d`` holds its kinematics; ``q.tobytes()`` is the
+    configuration's key for the checker), kept for reuse (with ``compute=False`` only a
+    kept one, else ``None``).
 
     The last few are kept on the checker by (``q``, arguments): the optimizer starts several
     IKs from the same ``q`` (a line search), whose first linearisation is then reused
     (measured on the ladder balance: 32 of 102). The distances do not depend on the checker's
     history (:meth:`CollisionChecker.pairs`), so a reused result equals a recomputed one.
     """
-    key = (q.tobytes(), activation, tuple(ignore.items()), self_collision)
+    at = q.tobytes()
+    key = (at, activation, tuple(ignore.items()), self_collision)
     cache = checker.__dict__.setdefault("_rows_cache", OrderedDict())
     hit = cache.get(key)
     if hit is not None:
@@ -256,7 +323,7 @@ def _linearisation(
         return hit
     if not compute:
         return None
-    pairs = checker.nearby(d, ignore, activation, self_collision)
+    pairs = checker.nearby(d, ignore, activation, self_collision, at)
     for arr in pairs:
         arr.setflags(write=False)  # shared by the IKs that reuse it
     out = cache[key] = _Linearisation(pairs, checker.bounds())
@@ -347,6 +414,17 @@ def _layout(robot, sizes, task_weights, regularisation):
     return out
 
 
+@lru_cache(maxsize=8)
+def _actuated_limits(robot) -> tuple[np.ndarray, np.ndarray]:
+    """Lower and upper position limits [rad] of the actuated joints (nq indices 7:),
+    read-only (``model.lowerPositionLimit`` copies the whole vector at every access)."""
+    m = robot.model
+    out = (m.lowerPositionLimit[7:].copy(), m.upperPositionLimit[7:].copy())
+    for arr in out:
+        arr.setflags(write=False)
+    return out
+
+
 def _solve_step(P, g, G, h, lb, ub, solver):
     """QP step, checked; on failure a retry with non-negative ``h``, then damped least squares.
 
@@ -375,16 +453,16 @@ def _solve_step(P, g, G, h, lb, ub, solver):
                 )
         except Exception:
             x = None
-        if x is None or not np.all(np.isfinite(x)):
+        if x is None or not np.isfinite(x).all():
             continue
         tol = 1e-6
         if ((x < lb - tol) | (x > ub + tol)).any():
             continue
-        if len(hh) and np.any(G @ x > hh + tol * (1 + np.abs(hh))):
+        if len(hh) and (G @ x > hh + tol * (1 + np.abs(hh))).any():
             continue
-        return np.clip(x, lb, ub), tag
+        return np.minimum(np.maximum(x, lb), ub), tag  # = np.clip, without its overhead
     x = np.linalg.solve(P, -g)
-    return np.clip(x, lb, ub), "dls"
+    return np.minimum(np.maximum(x, lb), ub), "dls"
 
 
 def solve_ik(
@@ -488,18 +566,19 @@ def solve_ik(
     w_com, target = _check_inputs(robot, contacts, com_target, com_weights, solver)
     m = robot.model
     q = robot.check_configuration(q_init, "q_init").copy()
-    q[7:] = np.clip(q[7:], m.lowerPositionLimit[7:], m.upperPositionLimit[7:])
+    q_lo, q_hi = _actuated_limits(robot)
+    q[7:] = np.minimum(np.maximum(q[7:], q_lo), q_hi)
     checker = collision_checker(robot, bodies)
     d = checker.work_data
-    _check_reach(robot, contacts, q, reach_margin, d)
+    frames = _frames(robot, contacts, soft_targets)
+    _check_reach(robot, contacts, frames, q, reach_margin, d)
     ignore = _touched_bodies(checker, contacts, touch_distance)
     pinned = tuple(c.limb for c in contacts) if hold_inside_margin else ()
     check_collisions = bool(checker.bodies) or self_collision
     nv = m.nv
     nc = len(contacts)
-    targets = [pin.SE3(c.rotation, c.position) for c in (*contacts, *soft_targets)]
-    fids = [robot.limb(c.limb).frame_id for c in (*contacts, *soft_targets)]
-    has_com = target is not None and bool(np.any(w_com > 0))
+    targets, fids = frames.targets, frames.fids
+    has_com = target is not None and bool((w_com > 0).any())
     grav = np.asarray(gravity_joints, dtype=int)  # velocity indices
     n_grav = len(grav)
     w_tau = 1.0 / np.asarray(robot.tau_max)[grav - 6] if n_grav else np.zeros(0)
@@ -515,7 +594,8 @@ def solve_ik(
     A = np.zeros((rows, nv))
     b = np.zeros(rows)
     q_ref = robot.q_reference
-    lb, ub = np.empty(len(free)), np.empty(len(free))
+    fa_q = fa + 1  # their nq indices
+    lb, ub = np.full(len(free), -trust_region), np.full(len(free), trust_region)
 
     best, since_best, message = np.inf, 0, ""
     grav_prev = grav_res = np.inf
@@ -545,9 +625,10 @@ def solve_ik(
                 fMt = oMf.actInv(oMt)
                 e = pin.log6(fMt).vector
                 if k < nc:
-                    dp = oMt.translation - oMf.translation
+                    dp = contacts[k].position - oMf.translation  # = oMt.translation
                     pos_err[k] = math.sqrt(dp @ dp)  # = np.linalg.norm, without its overhead
-                    rot_err[k] = math.sqrt(e[3:] @ e[3:])
+                    w = e[3:]
+                    rot_err[k] = math.sqrt(w @ w)
                 b[6 * k : 6 * k + 6] = e
                 frame_errors.append((fid, fMt))
             if has_com:
@@ -565,9 +646,9 @@ def solve_ik(
             A[rows - n_grav :] = w_tau[:, None] * dg_dq[grav]
             b[rows - n_grav :] = -w_tau * g_q[grav]
             grav_res = float(np.linalg.norm(b[rows - n_grav :]))
-        score = max(
-            float(np.max(pos_err / position_tol, initial=0.0)),
-            float(np.max(rot_err / rotation_tol, initial=0.0)),
+        score = max(  # max(e) / tol = max(e / tol): the rounded division is monotonic
+            float(pos_err.max(initial=0.0)) / position_tol,
+            float(rot_err.max(initial=0.0)) / rotation_tol,
             com_err / com_tol if has_com else 0.0,
         )
         lin = None
@@ -577,7 +658,9 @@ def solve_ik(
                 if not jacobians_at_q:
                     pin.computeJointJacobians(m, d, q)
                     jacobians_at_q = True
-                clearance = checker.smallest_distance(d, ignore, activation, self_collision)
+                clearance = checker.smallest_distance(
+                    d, ignore, activation, self_collision, q.tobytes()
+                )
             else:
                 dist = lin.pairs.dist
                 clearance = float(dist.min()) if len(dist) else np.inf
@@ -612,14 +695,12 @@ def solve_ik(
         Wa = A[:, free] * w_rows[:, None]
         wb = b * w_rows
         P = Wa.T @ Wa
-        P.flat[:: len(free) + 1] += reg  # the diagonal
+        P.ravel()[:: len(free) + 1] += reg  # the diagonal (ravel: a view, P is contiguous)
         g = -Wa.T @ wb
         g[6:] -= posture_weight * pin.difference(m, q, q_ref)[fa]
-        lb[:] = -trust_region
-        ub[:] = trust_region
-        qa = q[fa + 1]
-        lb[6:] = np.maximum(lb[6:], lower - qa)
-        ub[6:] = np.minimum(ub[6:], upper - qa)
+        qa = q[fa_q]
+        np.maximum(lower - qa, -trust_region, out=lb[6:])
+        np.minimum(upper - qa, trust_region, out=ub[6:])
         if check_collisions:
             if not jacobians_at_q and (
                 lin is None or lin.rows is None or lin.rows[0] != (margin, collision_gain, pinned)
@@ -637,8 +718,8 @@ def solve_ik(
         dq = np.zeros(nv)
         dq[free] = x
         q = pin.integrate(m, q, dq)
-        q[7:] = np.clip(q[7:], m.lowerPositionLimit[7:], m.upperPositionLimit[7:])
-        if np.max(np.abs(x)) < 1e-10:
+        q[7:] = np.minimum(np.maximum(q[7:], q_lo), q_hi)
+        if float(np.abs(x).max()) < 1e-10:
             message = f"stalled after {it + 1} iterations (zero step)"
             it += 1
             break
