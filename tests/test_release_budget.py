@@ -1,22 +1,17 @@
-"""The contact-only CoM window of bench/bench_release_budget.py (Eq. 3 and |F| <= F_max)."""
+"""The contact-only CoM window of :mod:`planner.budget` (Eq. 3 and |F| <= F_max), used by
+bench/bench_release_budget.py and the sequencer's ``remove_com_window``."""
 
 from __future__ import annotations
 
-import importlib.util
-from pathlib import Path
 from types import SimpleNamespace
 
 import numpy as np
 import pytest
 
+from planner import budget
 from planner.contact import ContactState
 from planner.robot import GRAVITY
 from scenes.generators import foot_limits, hand_limits
-
-_PATH = Path(__file__).resolve().parents[1] / "bench" / "bench_release_budget.py"
-_spec = importlib.util.spec_from_file_location("bench_release_budget", _PATH)
-budget = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(budget)
 
 MASS = 58.0  # [kg]: 569 N, within the two feet's F_max_z of 2 x 500 N
 
