@@ -74,6 +74,12 @@ class OptimizerConfig:
             step ladder's one-foot stance: 1.09 at 21 cm behind the foot, 1.15 at 17 cm,
             feasible at 11-13 cm), so descent alone stops in front of the feasible window.
         scan_steps: most evaluations of the scan (0: off).
+        ik_position_tol, ik_rotation_tol, ik_com_tol: convergence tolerances of every IK
+            call of Algorithm 1 and of the sequencer (contact position [m], contact rotation
+            [rad], weighted CoM error [m]; :func:`planner.ik.solve_ik`'s defaults). Looser
+            values accept the postures at which the IK stalls a fraction of a millimetre short
+            against an active collision constraint; :func:`planner.verify.check_state`
+            accepts contact errors up to 1 mm and 1 deg.
     """
 
     solver: str = "daqp"
@@ -94,9 +100,16 @@ class OptimizerConfig:
     ik_solver: str = "daqp"
     scan_step: float = 0.02
     scan_steps: int = 15
+    ik_position_tol: float = 1e-4
+    ik_rotation_tol: float = 1e-3
+    ik_com_tol: float = 1e-3
 
     def __post_init__(self):
         check_solver(self.solver)
+        for name in ("ik_position_tol", "ik_rotation_tol", "ik_com_tol"):
+            v = getattr(self, name)
+            if not np.isfinite(v) or v <= 0:
+                raise InvalidInput(name, v, "must be finite and positive")
         for name in ("gamma", "com_gain", "max_step", "min_step", "min_improvement"):
             v = getattr(self, name)
             if not np.isfinite(v) or v < 0:
@@ -199,6 +212,15 @@ def com_step(
         delta[0] += -r[2] * df[0] + r[0] * df[2] - dn[1]
         delta[1] += -r[2] * df[1] + r[1] * df[2] + dn[0]
     return gain * delta
+
+
+def ik_tolerances(cfg: OptimizerConfig) -> dict:
+    """The IK convergence tolerances of ``cfg`` as :func:`planner.ik.solve_ik` keywords."""
+    return {
+        "position_tol": cfg.ik_position_tol,
+        "rotation_tol": cfg.ik_rotation_tol,
+        "com_tol": cfg.ik_com_tol,
+    }
 
 
 def support_point(contacts: Sequence[ContactState]) -> np.ndarray:
@@ -307,6 +329,7 @@ def optimize_robot_state(
             max_iterations=cfg.ik_max_iterations,
             soft_targets=holds if hold else (),
             soft_weight=cfg.free_limb_hold,
+            **ik_tolerances(cfg),
         )
         timers["ik"] += time.perf_counter() - t0
         qk = np.array(ik.q)

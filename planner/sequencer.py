@@ -54,7 +54,13 @@ from planner.connector import LIFT_OFF_FRACTIONS, lift_off
 from planner.contact import ContactState, contact_from_candidate
 from planner.exceptions import InfeasibleStance, InvalidInput, PlannerError
 from planner.ik import solve_ik
-from planner.optimizer import OptimizerConfig, com_step, merit, optimize_robot_state
+from planner.optimizer import (
+    OptimizerConfig,
+    com_step,
+    ik_tolerances,
+    merit,
+    optimize_robot_state,
+)
 from planner.plan_io import Plan
 from planner.robot import LIMBS, Robot
 from planner.selector import (
@@ -462,6 +468,7 @@ class _Sequencer:
                 solver=self.cfg.optimizer.ik_solver,
                 max_iterations=self.cfg.ik_max_iterations,
                 stall_iterations=self.cfg.ik_stall_iterations,
+                **ik_tolerances(self.cfg.optimizer),
             )
         except PlannerError:
             return None
@@ -478,7 +485,11 @@ class _Sequencer:
         cfg = self.cfg
         # joints with no loaded contact in their subtree: their torque is their gravity torque
         idx = self.robot.unloaded_joints([c.limb for c in contacts if c.limb != limb]).tolist()
-        kw = dict(solver=cfg.optimizer.ik_solver, max_iterations=cfg.torque_iterations)
+        kw = dict(
+            solver=cfg.optimizer.ik_solver,
+            max_iterations=cfg.torque_iterations,
+            **ik_tolerances(cfg.optimizer),
+        )
         self.ik_calls += 1
         try:
             ik = solve_ik(

@@ -4,6 +4,7 @@ sequencer's ``skip_failed_removes`` option."""
 from __future__ import annotations
 
 import pytest
+from conftest import assert_states_check
 
 import planner.sequencer as sequencer
 from planner.robot import load_robot
@@ -81,3 +82,66 @@ def test_a_hand_moves_after_both_feet_are_on_rung_1(skip_run):
     for s in p.states:
         chk = check_state(p.robot, s.q, s.contacts, s.wrenches, s.tau)
         assert chk.ok() and s.feasible, (s, chk)
+
+
+#: IK tolerances looser than solve_ik's (0.1 mm, 1e-3 rad, 1 mm CoM), within check_state's
+#: 1 mm / 1 deg: the postures at which the IK stalls a fraction of a millimetre short against
+#: an active collision constraint are accepted.
+LOOSE_IK = dict(ik_position_tol=5e-4, ik_rotation_tol=5e-3, ik_com_tol=2e-3)
+
+
+def test_ik_tolerances_reach_every_ik_call(monkeypatch):
+    """OptimizerConfig's IK tolerances go to the IK calls of Algorithm 1 and of the sequencer
+    (remove lift, reach postures); invalid values are refused."""
+    import planner.optimizer as optimizer
+    from planner.exceptions import InvalidInput
+    from planner.optimizer import OptimizerConfig
+
+    seen = {"optimizer": [], "sequencer": []}
+    for name, module in (("optimizer", optimizer), ("sequencer", sequencer)):
+        orig = module.solve_ik
+
+        def spy(*a, _orig=orig, _name=name, **kw):
+            seen[_name].append((kw.get("position_tol"), kw.get("rotation_tol"), kw.get("com_tol")))
+            return _orig(*a, **kw)
+
+        monkeypatch.setattr(module, "solve_ik", spy)
+    oc = OptimizerConfig(max_iterations=20, **LOOSE_IK)
+    cfg = SequencerConfig(max_states=4, max_time=60.0, optimizer=oc)
+    plan(make_scene("step_ladder", base_distance=0.15), load_robot("talos", 1.0), config=cfg)
+    want = (5e-4, 5e-3, 2e-3)
+    assert seen["optimizer"] and seen["sequencer"], seen
+    assert set(seen["optimizer"]) == {want} and set(seen["sequencer"]) == {want}, seen
+    for bad in (0.0, -1e-4, float("nan")):
+        with pytest.raises(InvalidInput, match="ik_position_tol"):
+            OptimizerConfig(ik_position_tol=bad)
+
+
+@pytest.fixture(scope="module")
+def loose_run():
+    """The vertical ladder at the scene's 0.7 x with LOOSE_IK, ``LOOSE_STATES`` states
+    generated (about 25 s)."""
+    from dataclasses import replace
+
+    scene = make_scene("vertical_ladder")
+    cfg = SequencerConfig(max_states=LOOSE_STATES, max_time=150.0)
+    cfg = replace(cfg, optimizer=replace(cfg.optimizer, **LOOSE_IK))
+    return scene, plan(scene, load_robot("talos", 0.7), config=cfg)
+
+
+LOOSE_STATES = 200
+
+
+def test_loose_ik_moves_both_hands_after_both_feet_are_on_rung_1(loose_run):
+    """Default tolerances (measured, 0.7 x): within these 200 states only the right foot is
+    on rung 1; at 300 states both feet are, with the hands on rungs 9 and 5, and no hand can
+    be released (19 states, 51 backtracks). With LOOSE_IK the left hand is on rung 8 when the
+    feet climb, and both hands then move up (rungs 11); every state passes the checks."""
+    scene, res = loose_run
+    tr = res.stats.transitions
+    feet = [i for i, t in enumerate(tr) if t.limb.endswith("foot")]
+    assert len(feet) >= 2 and all(scene.candidate(tr[i].candidate).kind == "rung" for i in feet)
+    hands_after = {t.limb for t in tr[max(feet) + 1 :] if t.limb.endswith("hand")}
+    assert hands_after == {"right_hand", "left_hand"}, tr
+    p = res.plan if res.success else res.partial
+    assert_states_check(p.robot, scene.bodies, p.states)
