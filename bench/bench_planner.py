@@ -9,9 +9,12 @@ as they are.
 
 Run: ``.venv/bin/python bench/bench_planner.py [--rock-seeds 3] [--max-time 300]
 [--torque-scale X] [--reach-factor F] [--opt-iterations N --opt-patience P]
-[--max-backtracks B] [--max-states S] [--robot g1] [--scene-param KEY=VALUE ...]``
+[--max-backtracks B] [--max-states S] [--robot g1] [--scene-param KEY=VALUE ...]
+[--ik-tol POS ROT COM]``
 (``--torque-scale`` overrides every scene's tau_max factor; the next ones override the
-selector's reach filter and the sequencer's budgets; ``--scene-param`` values are read as
+selector's reach filter and the sequencer's budgets; ``--ik-tol`` sets the IK convergence
+tolerances of Algorithm 1 and the sequencer (``OptimizerConfig.ik_position_tol`` [m],
+``ik_rotation_tol`` [rad], ``ik_com_tol`` [m]); ``--scene-param`` values are read as
 JSON, else as YAML scalars (:func:`scenes.params.parse_params`), and go to every scene's
 generator, e.g.
 ``--scenes vertical_ladder --robot g1 --scene-param ladder_distance=0.4``). A summary line
@@ -90,6 +93,14 @@ def main(argv=None) -> None:
     ap.add_argument("--max-states", type=int, default=None)
     ap.add_argument("--robot", default="talos", help="robot profile (talos, g1)")
     ap.add_argument(
+        "--ik-tol",
+        type=float,
+        nargs=3,
+        default=None,
+        metavar=("POS", "ROT", "COM"),
+        help="IK tolerances [m, rad, m]",
+    )
+    ap.add_argument(
         "--scene-param",
         action="append",
         default=[],
@@ -104,6 +115,9 @@ def main(argv=None) -> None:
         for k, v in (("max_iterations", args.opt_iterations), ("patience", args.opt_patience))
         if v is not None
     }
+    if args.ik_tol is not None:
+        names = ("ik_position_tol", "ik_rotation_tol", "ik_com_tol")
+        oc |= dict(zip(names, args.ik_tol, strict=True))
     if oc:
         cfg = replace(cfg, optimizer=replace(cfg.optimizer, **oc))
     for k in ("max_backtracks", "max_states"):
