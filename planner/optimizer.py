@@ -79,7 +79,13 @@ class OptimizerConfig:
             [rad], weighted CoM error [m]; :func:`planner.ik.solve_ik`'s defaults). Looser
             values accept the postures at which the IK stalls a fraction of a millimetre short
             against an active collision constraint; :func:`planner.verify.check_state`
-            accepts contact errors up to 1 mm and 1 deg.
+            accepts contact errors up to 1 mm and 1 deg. Measured with 0.5 mm / 5 mrad /
+            2 mm (``bench/bench_planner.py --ik-tol 5e-4 5e-3 2e-3``): vertical ladder at
+            0.7 x, both feet on rung 1 and then both hands up to rung 11 (19 states, 287
+            generated, 51 backtracks; default: 19 states with the hands on rungs 9 and 5 and
+            no hand released); car entry at 1.0 x, 28 states / 3 backtracks (default 37 /
+            30); step ladder at 0.6 x, no plan (16 states, backtracking exhausted; default
+            22 states): so the defaults stay the IK's.
     """
 
     solver: str = "daqp"

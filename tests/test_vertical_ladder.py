@@ -1,5 +1,5 @@
-"""The vertical ladder's stall (both feet on rung 1, no hand can be released) and the
-sequencer's ``skip_failed_removes`` option."""
+"""The vertical ladder's stall (both feet on rung 1, no hand can be released), the
+sequencer's ``skip_failed_removes`` option and looser IK tolerances (OptimizerConfig)."""
 
 from __future__ import annotations
 
@@ -136,7 +136,16 @@ def test_loose_ik_moves_both_hands_after_both_feet_are_on_rung_1(loose_run):
     """Default tolerances (measured, 0.7 x): within these 200 states only the right foot is
     on rung 1; at 300 states both feet are, with the hands on rungs 9 and 5, and no hand can
     be released (19 states, 51 backtracks). With LOOSE_IK the left hand is on rung 8 when the
-    feet climb, and both hands then move up (rungs 11); every state passes the checks."""
+    feet climb, and both hands then move up (rungs 11); every state passes the checks.
+
+    The next obstacle (measured, bench/bench_ladder_step.py, hands on rungs 8-10): the right
+    foot does not leave rung 1. Without the scene's bodies the IK puts it on rung 2 (a, b, c)
+    with the remove state's CoM; with them it stops 4-30 mm short with the CoM 5-16 cm
+    further back (shin against rungs 3-4, thighs together), and the postures that do reach
+    the foothold (variant b, no CoM task; none for a and c) have the CoM 20-23 cm back,
+    outside the supports' contact-only window (lower bound 0.12-0.16 m; max |BRLV| 3.1-3.6
+    or no equilibrium). With 300 backtracks
+    and 1500 states the search ends at the same 19 states."""
     scene, res = loose_run
     tr = res.stats.transitions
     feet = [i for i, t in enumerate(tr) if t.limb.endswith("foot")]
