@@ -124,18 +124,27 @@ def clear_linearisation_caches() -> None:
 _VALID_CONTACTS: OrderedDict = OrderedDict()
 
 
+def _identity_hit(cache, key, robot, objs) -> tuple | None:
+    """The entry ``(robot, objs, ...)`` of the LRU ``cache`` at ``key`` if it was stored for
+    these very objects (compared with ``is``: ids alone may be reused), moved to the end;
+    else ``None``."""
+    hit = cache.get(key)
+    if (
+        hit is not None
+        and hit[0] is robot
+        and all(a is b for a, b in zip(hit[1], objs, strict=True))
+    ):
+        cache.move_to_end(key)
+        return hit
+    return None
+
+
 def _check_contacts(robot, contacts):
     """Raise on a malformed contact tuple; a tuple already checked for ``robot`` (the same
     objects, kept and compared with ``is``; ``ContactState`` is frozen, its arrays
     read-only) is not checked again: the optimizer solves ~50 IKs on one stance."""
     key = (id(robot), tuple(id(c) for c in contacts))
-    hit = _VALID_CONTACTS.get(key)
-    if (
-        hit is not None
-        and hit[0] is robot
-        and all(a is b for a, b in zip(hit[1], contacts, strict=True))
-    ):
-        _VALID_CONTACTS.move_to_end(key)
+    if _identity_hit(_VALID_CONTACTS, key, robot, contacts) is not None:
         return
     limbs = []
     for i, c in enumerate(contacts):
@@ -205,13 +214,8 @@ def _frames(robot, contacts, soft_targets) -> _Frames:
     read-only): the optimizer solves ~50 IKs on one stance."""
     every = (*contacts, *soft_targets)
     key = (id(robot), len(contacts), tuple(id(c) for c in every))
-    hit = _FRAMES.get(key)
-    if (
-        hit is not None
-        and hit[0] is robot
-        and all(a is b for a, b in zip(hit[1], every, strict=True))
-    ):
-        _FRAMES.move_to_end(key)
+    hit = _identity_hit(_FRAMES, key, robot, every)
+    if hit is not None:
         return hit[2]
     m = robot.model
     limbs = [robot.limb(c.limb) for c in every]
