@@ -24,8 +24,11 @@ per scene gives the success rate over its runs (e.g. the rock walls' seeds).
 from __future__ import annotations
 
 import argparse
+import hashlib
 from collections import Counter
 from dataclasses import replace
+
+import numpy as np
 
 from planner.robot import load_robot
 from planner.sequencer import SequencerConfig, default_selector, plan
@@ -39,6 +42,28 @@ PAPER = {
     "rock_wall": (160, 456.0),
     "car_entry": None,
 }
+
+
+def plan_digest(res) -> str:
+    """First 16 hex digits of the SHA-256 of a plan result, bit for bit: every state's phase,
+    target limb, configuration ``q``, CoM [m], contacts (limb, label, position [m], rotation),
+    wrenches [N, N m], torques [N m], BRLV elements and feasibility (the returned plan, else
+    the partial one), then ``success`` and the stats states / generated / backtracks /
+    optimizer and IK calls (time excluded). Two runs with the same digest planned the same."""
+    h = hashlib.sha256()
+    chosen = res.plan if res.plan is not None else res.partial
+    for s in chosen.states if chosen is not None else ():
+        h.update(f"{s.phase}|{s.target_limb}|{s.feasible}".encode())
+        for a in (s.q, s.com, s.wrenches, s.tau, s.brlv.elements):
+            h.update(np.ascontiguousarray(a, dtype=float).tobytes())
+        for c in s.contacts:
+            h.update(f"{c.limb}|{getattr(c, 'label', '')}".encode())
+            h.update(np.ascontiguousarray(c.position, dtype=float).tobytes())
+            h.update(np.ascontiguousarray(c.rotation, dtype=float).tobytes())
+    st = res.stats
+    counts = (st.states, st.states_generated, st.backtracks, st.optimizer_calls, st.ik_calls)
+    h.update(f"{res.success}|{counts}".encode())
+    return h.hexdigest()[:16]
 
 
 def run(
@@ -77,6 +102,7 @@ def run(
             sorted(Counter(t.variant for t in st.transitions if t.limb.endswith("foot")).items())
         ),
         "reason": res.reason,
+        "digest": plan_digest(res),
     }
 
 
@@ -143,6 +169,7 @@ def main(argv=None) -> None:
         )
         print(f"    moved: {row['moved'] or '-'}\n    stop: {row['reason']}", flush=True)
         print(f"    foot variants chosen: {row['foot_variants'] or '-'}", flush=True)
+        print(f"    plan digest: {row['digest']}", flush=True)
     for name in dict.fromkeys(n for n, _ in runs):
         mine = [r for r in rows if r["scene"].split(" seed ")[0] == name]
         ok = [r for r in mine if r["success"]]
