@@ -9,12 +9,14 @@ as they are.
 
 Run: ``.venv/bin/python bench/bench_planner.py [--rock-seeds 3] [--max-time 300]
 [--torque-scale X] [--reach-factor F] [--opt-iterations N --opt-patience P]
-[--max-backtracks B] [--max-states S] [--robot g1] [--scene-param KEY=VALUE ...]
-[--ik-tol POS ROT COM]``
+[--max-backtracks B] [--max-states S] [--ik-stall N] [--ik-max-iterations N] [--robot g1]
+[--scene-param KEY=VALUE ...] [--ik-tol POS ROT COM]``
 (``--torque-scale`` overrides every scene's tau_max factor; the next ones override the
-selector's reach filter and the sequencer's budgets; ``--ik-tol`` sets the IK convergence
-tolerances of Algorithm 1 and the sequencer (``OptimizerConfig.ik_position_tol`` [m],
-``ik_rotation_tol`` [rad], ``ik_com_tol`` [m]); ``--scene-param`` values are read as
+selector's reach filter and the sequencer's budgets (``--ik-stall`` /
+``--ik-max-iterations``: ``SequencerConfig.ik_stall_iterations`` / ``ik_max_iterations`` of
+the reach IK calls); ``--ik-tol`` sets the IK convergence tolerances of Algorithm 1 and the
+sequencer (``OptimizerConfig.ik_position_tol`` [m], ``ik_rotation_tol`` [rad], ``ik_com_tol``
+[m]); ``--scene-param`` values are read as
 JSON, else as YAML scalars (:func:`scenes.params.parse_params`), and go to every scene's
 generator, e.g.
 ``--scenes vertical_ladder --robot g1 --scene-param ladder_distance=0.4``). A summary line
@@ -117,6 +119,12 @@ def main(argv=None) -> None:
     ap.add_argument("--opt-patience", type=int, default=None)
     ap.add_argument("--max-backtracks", type=int, default=None)
     ap.add_argument("--max-states", type=int, default=None)
+    ap.add_argument(
+        "--ik-stall", type=int, default=None, help="reach IK stall iterations (default 20)"
+    )
+    ap.add_argument(
+        "--ik-max-iterations", type=int, default=None, help="reach IK iteration cap (200)"
+    )
     ap.add_argument("--robot", default="talos", help="robot profile (talos, g1)")
     ap.add_argument(
         "--ik-tol",
@@ -149,6 +157,10 @@ def main(argv=None) -> None:
     for k in ("max_backtracks", "max_states"):
         if getattr(args, k) is not None:
             cfg = replace(cfg, **{k: getattr(args, k)})
+    if args.ik_stall is not None:
+        cfg = replace(cfg, ik_stall_iterations=args.ik_stall)
+    if args.ik_max_iterations is not None:
+        cfg = replace(cfg, ik_max_iterations=args.ik_max_iterations)
     runs = []
     for name in args.scenes:
         if name == "rock_wall":

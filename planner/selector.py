@@ -47,6 +47,7 @@ other limbs' current contacts.
 
 from __future__ import annotations
 
+import weakref
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Protocol, runtime_checkable
@@ -211,8 +212,49 @@ def _joint_positions(robot: Robot, q: np.ndarray, names: Sequence[str]) -> np.nd
     return np.array([d.oMi[robot.model.getJointId(n)].translation for n in names])
 
 
+#: Per robot: its knee joints by leg (:func:`knee_joint`, a function of the model and of the
+#: read-only ``q_reference`` only) and a scratch Pinocchio data (:func:`_limb_points`).
+_ROBOT_CACHE: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def _robot_cache(robot: Robot) -> dict:
+    """The cache entry of ``robot``: ``{"data": pin.Data, "knee": {leg: joint name}}``."""
+    entry = _ROBOT_CACHE.get(robot)
+    if entry is None or entry["model"] is not robot.model:
+        entry = {"model": robot.model, "data": robot.model.createData(), "knee": {}}
+        _ROBOT_CACHE[robot] = entry
+    return entry
+
+
+def _limb_points(
+    robot: Robot, q: np.ndarray, limb: str, knee: str | None
+) -> tuple[np.ndarray, np.ndarray, float | None]:
+    """At ``q``: ``limb``'s contact frame position [m], its first own joint's position [m]
+    (world, (3,) each) and the height [m] of joint ``knee`` (``None`` without one), from one
+    forward kinematics on the robot's scratch data: bit for bit the values of
+    :func:`limb_position` and :func:`_joint_positions` (``framesForwardKinematics`` is
+    ``forwardKinematics`` followed by the frame placements)."""
+    m, lb = robot.model, robot.limb(limb)
+    d = _robot_cache(robot)["data"]
+    pin.framesForwardKinematics(m, d, q)
+    x_now = d.oMf[lb.frame_id].translation.copy()
+    first = d.oMi[m.getJointId(lb.own_joints[0])].translation.copy()
+    knee_z = None if knee is None else float(d.oMi[m.getJointId(knee)].translation[2])
+    return x_now, first, knee_z
+
+
 def knee_joint(robot: Robot, limb: str) -> str:
-    """The knee of a leg: the own-chain joint nearest half the leg length from the hip."""
+    """The knee of a leg: the own-chain joint nearest half the leg length from the hip
+    (computed once per robot and leg)."""
+    knees = _robot_cache(robot)["knee"]
+    name = knees.get(limb)
+    if name is None:
+        name = knees[limb] = _knee_joint(robot, limb)
+    return name
+
+
+def _knee_joint(robot: Robot, limb: str) -> str:
+    """:func:`knee_joint`, uncached."""
     lb = robot.limb(limb)
     q0 = np.array(robot.q_reference)
     pts = _joint_positions(robot, q0, lb.own_joints)
@@ -274,11 +316,8 @@ class GreedySelector:
         lb = robot.limb(limb)
         d = np.asarray(context.target_direction, float)
         q = np.asarray(state.q)
-        x_now = limb_position(robot, q, limb)
-        first = _joint_positions(robot, q, lb.own_joints[:1])[0]
-        knee_z = None
-        if lb.kind == "foot":
-            knee_z = _joint_positions(robot, q, [knee_joint(robot, limb)])[0][2]
+        knee = knee_joint(robot, limb) if lb.kind == "foot" else None
+        x_now, first, knee_z = _limb_points(robot, q, limb, knee)
         load_state = context.load_state if context.load_state is not None else state
         W, point = self.load_wrench(robot, load_state)
         own = state.contact(limb)

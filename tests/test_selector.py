@@ -183,3 +183,28 @@ def test_seeded_selector_puts_the_policy_choice_first(talos, standing):
     seeded = SeededSelector(Last(), GreedySelector())
     names = [r.name for r in seeded.rank(state, "left_hand", cands, _ctx(talos))]
     assert names == ["c0", "c3", "c2", "c1"]
+
+
+@pytest.mark.parametrize("name", ["talos", "g1"])
+def test_limb_points_and_cached_knee_equal_the_uncached_ones_bit_for_bit(name, talos, g1):
+    """The selector's one forward kinematics per evaluation (``_limb_points``) and the
+    per-robot knee cache give exactly :func:`limb_position`, ``_joint_positions`` and the
+    uncached knee search, at random configurations, for every limb."""
+    from planner.selector import _joint_positions, _knee_joint, _limb_points, knee_joint
+
+    robot = talos if name == "talos" else g1
+    rng = np.random.default_rng(3)
+    for _ in range(5):
+        q = np.array(robot.q_reference)
+        q[7:] += rng.normal(0.0, 0.3, len(q) - 7)
+        for limb in ("left_hand", "right_hand", "left_foot", "right_foot"):
+            lb = robot.limb(limb)
+            knee = knee_joint(robot, limb) if lb.kind == "foot" else None
+            x_now, first, knee_z = _limb_points(robot, q, limb, knee)
+            assert x_now.tobytes() == limb_position(robot, q, limb).tobytes()
+            assert first.tobytes() == _joint_positions(robot, q, lb.own_joints[:1])[0].tobytes()
+            if knee is None:
+                assert knee_z is None
+            else:
+                assert knee == _knee_joint(robot, limb)
+                assert knee_z == _joint_positions(robot, q, [knee])[0][2]
