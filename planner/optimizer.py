@@ -257,6 +257,14 @@ class _Eval:
     merit: float
 
 
+@dataclass
+class _Accepted:
+    """A line search's (or scan's) accepted evaluation and its CoM target [m]."""
+
+    result: _Eval
+    com_target: np.ndarray
+
+
 def optimize_robot_state(
     robot: Robot,
     contacts: Sequence[ContactState],
@@ -368,11 +376,6 @@ def optimize_robot_state(
             bool(e.sol is not None and e.sol.feasible),
             step,
         )
-
-    @dataclass
-    class _Accepted:
-        result: _Eval
-        com_target: np.ndarray
 
     def line_search(cur: _Eval, step: np.ndarray, halvings: int) -> _Accepted | None:
         trial_step = step
