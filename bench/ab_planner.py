@@ -2,9 +2,10 @@
 
 Runs the planner benchmark with the same arguments from tree A and tree B in turn (A, B, A,
 B, ...; each run its own process with ``PYTHONPATH`` at its tree), so both see the same load
-on a shared machine, and prints every run's plan time [s] and plan digest, then the median
-time of each arm and the ratio B / A. Extra arguments for arm B only (e.g. an option under
-test) go after ``--b-args``.
+on a shared machine, and prints every run's plan time [s] (wall), the process's CPU time [s]
+(user + system, imports included: less sensitive than the wall time to other jobs on the
+cores) and plan digest, then the medians of each arm and the ratios B / A. Extra arguments
+for arm B only (e.g. an option under test) go after ``--b-args``.
 
 Run: ``.venv/bin/python bench/ab_planner.py --a /tmp/pl_base --b . --runs 5 -- --scenes
 step_ladder --torque-scale 0.6 [--b-args --ik-stall 10]``
@@ -17,6 +18,7 @@ from __future__ import annotations
 import argparse
 import os
 import re
+import resource
 import statistics
 import subprocess
 import sys
@@ -26,9 +28,17 @@ _TIME = re.compile(r"time=\s*([0-9.]+)s")
 _DIGEST = re.compile(r"plan digest: ([0-9a-f]+)")
 
 
-def run_once(tree: Path, args: list[str]) -> tuple[float, str]:
-    """One planner benchmark run from ``tree``: (plan time [s], plan digest)."""
+def _children_cpu() -> float:
+    """CPU time [s] (user + system) of the finished child processes so far."""
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
+def run_once(tree: Path, args: list[str]) -> tuple[float, float, str]:
+    """One planner benchmark run from ``tree``: (plan wall time [s], process CPU time [s],
+    plan digest)."""
     env = dict(os.environ, PYTHONPATH=str(tree))
+    cpu0 = _children_cpu()
     out = subprocess.run(
         [sys.executable, str(tree / "bench" / "bench_planner.py"), *args],
         cwd=tree,
@@ -37,10 +47,11 @@ def run_once(tree: Path, args: list[str]) -> tuple[float, str]:
         text=True,
         check=True,
     ).stdout
+    cpu = _children_cpu() - cpu0
     t, d = _TIME.search(out), _DIGEST.search(out)
     if t is None:
         raise RuntimeError(f"no time in the output of {tree}:\n{out}")
-    return float(t.group(1)), d.group(1) if d else "-"
+    return float(t.group(1)), cpu, d.group(1) if d else "-"
 
 
 def main(argv=None) -> None:
@@ -56,18 +67,21 @@ def main(argv=None) -> None:
     ap.add_argument("bench_args", nargs=argparse.REMAINDER, help="-- bench_planner arguments")
     args = ap.parse_args(argv)
     bench = [a for a in args.bench_args if a != "--"]
-    times: dict[str, list[float]] = {"A": [], "B": []}
+    wall: dict[str, list[float]] = {"A": [], "B": []}
+    cpu: dict[str, list[float]] = {"A": [], "B": []}
     for k in range(args.runs):
         for arm, tree, extra in (("A", args.a, []), ("B", args.b, b_extra)):
-            t, digest = run_once(tree.resolve(), bench + extra)
-            times[arm].append(t)
-            print(f"run {k} {arm}: {t:6.2f} s  digest {digest}", flush=True)
-    med = {arm: statistics.median(v) for arm, v in times.items()}
-    print(
-        f"median A {med['A']:.2f} s, B {med['B']:.2f} s, B/A {med['B'] / med['A']:.3f} "
-        f"({args.runs} alternated runs each)",
-        flush=True,
-    )
+            t, c, digest = run_once(tree.resolve(), bench + extra)
+            wall[arm].append(t)
+            cpu[arm].append(c)
+            print(f"run {k} {arm}: plan {t:6.2f} s, CPU {c:6.2f} s, digest {digest}", flush=True)
+    for name, v in (("plan wall time", wall), ("process CPU time", cpu)):
+        a, b = statistics.median(v["A"]), statistics.median(v["B"])
+        print(
+            f"{name}: median A {a:.2f} s, B {b:.2f} s, B/A {b / a:.3f} "
+            f"({args.runs} alternated runs each)",
+            flush=True,
+        )
 
 
 if __name__ == "__main__":
