@@ -9,12 +9,14 @@ as they are.
 
 Run: ``.venv/bin/python bench/bench_planner.py [--rock-seeds 3] [--max-time 300]
 [--torque-scale X] [--reach-factor F] [--opt-iterations N --opt-patience P]
-[--max-backtracks B] [--max-states S] [--robot g1] [--scene-param KEY=VALUE ...]
-[--ik-tol POS ROT COM]``
+[--max-backtracks B] [--max-states S] [--ik-stall N] [--ik-max-iterations N] [--robot g1]
+[--scene-param KEY=VALUE ...] [--ik-tol POS ROT COM]``
 (``--torque-scale`` overrides every scene's tau_max factor; the next ones override the
-selector's reach filter and the sequencer's budgets; ``--ik-tol`` sets the IK convergence
-tolerances of Algorithm 1 and the sequencer (``OptimizerConfig.ik_position_tol`` [m],
-``ik_rotation_tol`` [rad], ``ik_com_tol`` [m]); ``--scene-param`` values are read as
+selector's reach filter and the sequencer's budgets (``--ik-stall`` /
+``--ik-max-iterations``: ``SequencerConfig.ik_stall_iterations`` / ``ik_max_iterations`` of
+the reach IK calls); ``--ik-tol`` sets the IK convergence tolerances of Algorithm 1 and the
+sequencer (``OptimizerConfig.ik_position_tol`` [m], ``ik_rotation_tol`` [rad], ``ik_com_tol``
+[m]); ``--scene-param`` values are read as
 JSON, else as YAML scalars (:func:`scenes.params.parse_params`), and go to every scene's
 generator, e.g.
 ``--scenes vertical_ladder --robot g1 --scene-param ladder_distance=0.4``). A summary line
@@ -24,8 +26,11 @@ per scene gives the success rate over its runs (e.g. the rock walls' seeds).
 from __future__ import annotations
 
 import argparse
+import hashlib
 from collections import Counter
 from dataclasses import replace
+
+import numpy as np
 
 from planner.robot import load_robot
 from planner.sequencer import SequencerConfig, default_selector, plan
@@ -39,6 +44,28 @@ PAPER = {
     "rock_wall": (160, 456.0),
     "car_entry": None,
 }
+
+
+def plan_digest(res) -> str:
+    """First 16 hex digits of the SHA-256 of a plan result, bit for bit: every state's phase,
+    target limb, configuration ``q``, CoM [m], contacts (limb, label, position [m], rotation),
+    wrenches [N, N m], torques [N m], BRLV elements and feasibility (the returned plan, else
+    the partial one), then ``success`` and the stats states / generated / backtracks /
+    optimizer and IK calls (time excluded). Two runs with the same digest planned the same."""
+    h = hashlib.sha256()
+    chosen = res.plan if res.plan is not None else res.partial
+    for s in chosen.states if chosen is not None else ():
+        h.update(f"{s.phase}|{s.target_limb}|{s.feasible}".encode())
+        for a in (s.q, s.com, s.wrenches, s.tau, s.brlv.elements):
+            h.update(np.ascontiguousarray(a, dtype=float).tobytes())
+        for c in s.contacts:
+            h.update(f"{c.limb}|{getattr(c, 'label', '')}".encode())
+            h.update(np.ascontiguousarray(c.position, dtype=float).tobytes())
+            h.update(np.ascontiguousarray(c.rotation, dtype=float).tobytes())
+    st = res.stats
+    counts = (st.states, st.states_generated, st.backtracks, st.optimizer_calls, st.ik_calls)
+    h.update(f"{res.success}|{counts}".encode())
+    return h.hexdigest()[:16]
 
 
 def run(
@@ -77,6 +104,7 @@ def run(
             sorted(Counter(t.variant for t in st.transitions if t.limb.endswith("foot")).items())
         ),
         "reason": res.reason,
+        "digest": plan_digest(res),
     }
 
 
@@ -91,6 +119,12 @@ def main(argv=None) -> None:
     ap.add_argument("--opt-patience", type=int, default=None)
     ap.add_argument("--max-backtracks", type=int, default=None)
     ap.add_argument("--max-states", type=int, default=None)
+    ap.add_argument(
+        "--ik-stall", type=int, default=None, help="reach IK stall iterations (default 20)"
+    )
+    ap.add_argument(
+        "--ik-max-iterations", type=int, default=None, help="reach IK iteration cap (200)"
+    )
     ap.add_argument("--robot", default="talos", help="robot profile (talos, g1)")
     ap.add_argument(
         "--ik-tol",
@@ -123,6 +157,10 @@ def main(argv=None) -> None:
     for k in ("max_backtracks", "max_states"):
         if getattr(args, k) is not None:
             cfg = replace(cfg, **{k: getattr(args, k)})
+    if args.ik_stall is not None:
+        cfg = replace(cfg, ik_stall_iterations=args.ik_stall)
+    if args.ik_max_iterations is not None:
+        cfg = replace(cfg, ik_max_iterations=args.ik_max_iterations)
     runs = []
     for name in args.scenes:
         if name == "rock_wall":
@@ -143,6 +181,7 @@ def main(argv=None) -> None:
         )
         print(f"    moved: {row['moved'] or '-'}\n    stop: {row['reason']}", flush=True)
         print(f"    foot variants chosen: {row['foot_variants'] or '-'}", flush=True)
+        print(f"    plan digest: {row['digest']}", flush=True)
     for name in dict.fromkeys(n for n, _ in runs):
         mine = [r for r in rows if r["scene"].split(" seed ")[0] == name]
         ok = [r for r in mine if r["success"]]
