@@ -8,8 +8,7 @@ Eq. 5). Joint torques are left out, so the window is a necessary condition: a Co
 has no feasible state at all, whatever the posture; inside it, feasibility still depends on
 the torques and on whether the IK reaches that CoM without collisions.
 
-Used by ``bench/bench_release_budget.py`` and by the sequencer's ``remove_com_window``
-option (:class:`planner.sequencer.SequencerConfig`).
+Used by ``bench/bench_release_budget.py`` and ``bench/bench_ladder_step.py``.
 """
 
 from __future__ import annotations

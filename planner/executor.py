@@ -169,8 +169,9 @@ class ExecutorConfig:
             (3 s) stays within ``tau_max`` (:class:`AverageLimiter`, like a drive's thermal
             protection; the history before the motion is the start key pose's torques held).
             Without it the executor's feedback, added to planned torques whose 3 s average
-            is within ``tau_max``, took the G1's waist pitch to 1.09 ``tau_max`` on the
-            G1-sized step ladder at 0.4 x (5 of 30 segments above 1.0).
+            is within ``tau_max``, took trailing 3 s means (this definition) to up to 1.08
+            ``tau_max`` on the G1-sized step ladder at 0.4 x (7 of 30 segments above 1.0) and
+            to 1.32 on Talos' 0.6 x plan (the holding shoulder of a one-hand stance).
     """
 
     timestep: float = 1e-3
@@ -821,11 +822,11 @@ class AverageLimiter:
         window: float = AVERAGE_WINDOW,
     ):
         self.n = max(1, round(window / dt))
-        self.tau_max = np.asarray(tau_max, dtype=float)
+        self._bound = self.n * np.asarray(tau_max, dtype=float)  # the window's sum limit
         self._ring = np.tile(np.asarray(tau_start, dtype=float), (self.n, 1))
         self._sum = self._ring.sum(axis=0)
         self._k = 0
-        self.peak_ratio = float(np.max(np.abs(self._sum) / (self.n * self.tau_max)))
+        self.peak_ratio = float(np.max(np.abs(self._sum) / self._bound))
 
     def apply(self, tau: np.ndarray, tau_inst: np.ndarray | None) -> np.ndarray:
         """The torques [N m] to apply at this step, recorded in the window (``peak_ratio``
@@ -835,13 +836,13 @@ class AverageLimiter:
         only after a window above ``tau_max``)."""
         rest = self._sum - self._ring[self._k]  # the N - 1 previous torques
         if tau_inst is not None:
-            bound = self.n * self.tau_max
+            bound = self._bound
             tau = np.minimum(np.maximum(tau, -bound - rest), bound - rest)
             tau = np.clip(tau, -tau_inst, tau_inst)
         self._sum = rest + tau
         self._ring[self._k] = tau
         self._k = (self._k + 1) % self.n
-        ratio = float(np.max(np.abs(self._sum) / (self.n * self.tau_max)))
+        ratio = float(np.max(np.abs(self._sum) / self._bound))
         self.peak_ratio = max(self.peak_ratio, ratio)
         return tau
 

@@ -1,5 +1,5 @@
 """The contact-only CoM window of :mod:`planner.budget` (Eq. 3 and |F| <= F_max), used by
-bench/bench_release_budget.py and the sequencer's ``remove_com_window``."""
+bench/bench_release_budget.py and bench/bench_ladder_step.py."""
 
 from __future__ import annotations
 
