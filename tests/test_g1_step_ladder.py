@@ -72,6 +72,14 @@ def _segment(states, phases, limb, occurrence=0):
     return pairs[occurrence]
 
 
+def _execute(scene, robot, a, b, **options):
+    """The segment ``a -> b`` executed alone with ``ExecutorConfig(**options)``."""
+    from planner.executor import ExecutorConfig
+
+    with Executor(robot, scene.bodies, ExecutorConfig(**options)) as ex:
+        return execute_segment(ex, robot, a, b, scene.bodies)
+
+
 def _recorded_average_ratio(robot, tau_start, rep) -> float:
     """Largest trailing 3 s mean of the recorded applied torques over ``tau_max`` [-]
     (:func:`planner.connector.moving_average`), the signal being the start key pose's torques
@@ -126,14 +134,11 @@ def test_the_motors_keep_the_sustained_limit_the_feedback_breaks(g1_plan):
     executor's feedback takes the waist pitch's trailing 3 s mean to 1.08 ``tau_max``; with it
     the mean stays within ``tau_max`` and the segment still succeeds (slip 5.5 mm instead of
     3.5 mm)."""
-    from planner.executor import ExecutorConfig
-
     scene, robot, result = g1_plan
     a, b = _segment(result.plan.states, ("suspend", "remove"), "left_foot", occurrence=1)
     peak = {}
     for limit in (False, True):
-        with Executor(robot, scene.bodies, ExecutorConfig(average_limit=limit)) as ex:
-            seg = execute_segment(ex, robot, a, b, scene.bodies)
+        seg = _execute(scene, robot, a, b, average_limit=limit)
         assert seg.success, (limit, seg.reason)
         peak[limit] = seg.report.peak_average_ratio
     assert peak[False] > 1.03 and peak[True] <= 1.0 + 1e-9, peak
@@ -143,15 +148,12 @@ def test_foot_servo_lands_the_swing_the_base_drift_would_miss(g1_plan):
     """The right foot's swing onto step 2 (timed at 6.1 s) lands 21 mm from its foothold with
     the leg tracking its joint angles only (the limit is 20 mm) and ~11 mm with
     ``ExecutorConfig.foot_servo`` (the leg corrected toward the foot's planned world pose)."""
-    from planner.executor import ExecutorConfig
-
     scene, robot, result = g1_plan
     # the second right-foot swing: step 1 -> step 2
     a, b = _segment(result.plan.states, ("remove", "reach"), "right_foot", occurrence=1)
     landing = {}
     for servo in (False, True):
-        with Executor(robot, scene.bodies, ExecutorConfig(foot_servo=servo)) as ex:
-            seg = execute_segment(ex, robot, a, b, scene.bodies)
+        seg = _execute(scene, robot, a, b, foot_servo=servo)
         assert seg.window is not None
         landing[servo] = seg.report.landing_error
     assert landing[True] < 0.015 and landing[True] < landing[False] - 0.005, landing
