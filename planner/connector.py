@@ -134,7 +134,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import coal
@@ -144,7 +144,7 @@ from scipy.interpolate import CubicSpline
 
 from planner.brlv import BRLV
 from planner.collision import body_shape, distance_request, robot_shapes
-from planner.contact import ContactState
+from planner.contact import FRICTION_CONES, ContactState
 from planner.exceptions import InfeasibleStance, InvalidInput, PlannerError
 from planner.ik import solve_ik
 from planner.robot import Robot, load_robot
@@ -1050,6 +1050,60 @@ class Trajectory:
         )
 
 
+#: Friction model of the feet when a motion is timed (:func:`time_trajectory`). Eq. 3 bounds
+#: ``f_x`` and ``f_y`` separately, so the BRLV QP may ask a foot for a tangential force of up
+#: to ``sqrt(2) mu f_z`` diagonally, which PyBullet's (Coulomb) friction cone does not carry:
+#: measured on the step ladder (1.0 x, ladder at 0.35 m), the left foot leaving the floor was
+#: planned at ``|f_t| / f_z`` = 0.28-0.42 against mu = 0.3 and slipped 42 mm. The key poses
+#: keep Eq. 3 as the paper writes it.
+FOOT_FRICTION_CONE = "octagon"
+#: Share of the feet's ``mu_xy`` a timed motion may use (:func:`time_trajectory`). With the
+#: whole of it, the same foot was still planned at ``|f_t| / f_z`` = 0.30 = mu in its last
+#: 0.3 s of unloading (56 N left), and slipped 42 mm there (the other contacts tracked their
+#: planned wrenches within 5%).
+FOOT_FRICTION_SCALE = 0.8
+
+
+def foot_friction(
+    robot: Robot, contacts: Sequence[ContactState], friction_cone: str, friction_scale: float
+) -> tuple[ContactState, ...]:
+    """``contacts`` with the feet's :attr:`~planner.contact.TFMLimits.friction_cone` and
+    ``friction_scale`` set (hands are held by grasp constraints in the executor: unchanged)."""
+    if friction_cone not in FRICTION_CONES:
+        raise InvalidInput("friction_cone", friction_cone, f"must be one of {FRICTION_CONES}")
+    out = []
+    for c in contacts:
+        lim = c.limits
+        if robot.limb(c.limb).kind == "foot" and (
+            lim.friction_cone != friction_cone or lim.friction_scale != friction_scale
+        ):
+            lim = replace(lim, friction_cone=friction_cone, friction_scale=friction_scale)
+            c = replace(c, limits=lim)
+        out.append(c)
+    return tuple(out)
+
+
+def _unloading_friction(
+    contacts: tuple[ContactState, ...], feet: Sequence[bool], bounds: np.ndarray
+) -> tuple[ContactState, ...]:
+    """``contacts`` with a foot whose wrench bound ``u`` [-] is below 1 (its load ramping out
+    or in) allowed only ``u`` times its friction scale: an unloading foot carries less and
+    less tangential force, so that it is not at the slipping limit when nearly free.
+
+    Measured on the step ladder (1.0 x, ladder at 0.35 m): with the constant scale, the left
+    foot leaving the floor was planned at ``|f_t| / f_z`` = 0.24 (0.8 mu) down to 56 N of
+    normal force, slid at mu from there and had slipped 36-41 mm when it was released.
+    """
+    out = None
+    for k, (c, foot) in enumerate(zip(contacts, feet, strict=True)):
+        u = float(bounds[k])
+        if foot and u < 1.0:
+            out = list(contacts) if out is None else out
+            scale = max(c.limits.friction_scale * u, 1e-3)
+            out[k] = replace(c, limits=replace(c.limits, friction_scale=scale))
+    return contacts if out is None else tuple(out)
+
+
 def instantaneous_robot(robot: Robot) -> Robot:
     """``robot`` with the instantaneous torque limits ``tau_max / 0.7`` (module docstring)."""
     return load_robot(robot.name, torque_scale=robot.torque_scale / AVERAGE_RATIO)
@@ -1097,6 +1151,8 @@ def time_trajectory(
     samples: int = 61,
     solver: str = "daqp",
     sustained: bool = False,
+    friction_cone: str = FOOT_FRICTION_CONE,
+    friction_scale: float = FOOT_FRICTION_SCALE,
 ) -> Trajectory:
     """Sample ``path`` over ``duration`` [s] and compute torques and contact wrenches.
 
@@ -1110,6 +1166,11 @@ def time_trajectory(
         sustained: wrenches within ``tau_max`` where they exist, else within the
             instantaneous limits (:func:`_motion_wrenches`); default: the BRLV QP under the
             instantaneous limits.
+        friction_cone: the feet's friction model in the wrench QP
+            (:attr:`~planner.contact.TFMLimits.friction_cone`); default ``"octagon"``
+            (:data:`FOOT_FRICTION_CONE`), the wrenches that PyBullet's Coulomb cone carries.
+        friction_scale: the share of the feet's ``mu_xy`` the wrench QP may use
+            (:data:`FOOT_FRICTION_SCALE`).
     """
     if not np.isfinite(duration) or duration <= 0:
         raise InvalidInput("duration", duration, "must be positive and finite [s]")
@@ -1130,6 +1191,8 @@ def time_trajectory(
     wf = np.zeros(n, dtype=bool)
     cf = np.zeros(n, dtype=bool)
     U = np.array([path.wrench_bounds(x) for x in sig]).reshape(n, k)
+    contacts = foot_friction(robot, path.contacts, friction_cone, friction_scale)
+    feet = [robot.limb(c.limb).kind == "foot" for c in contacts]
     for i in range(n):
         Q[i] = path.q(sig[i])
         dv, dd = path.derivatives(sig[i])
@@ -1137,7 +1200,8 @@ def time_trajectory(
         A[i] = (dd * ds[i] ** 2 + dv * dds[i]) / duration**2
         try:
             first = robot if sustained else fast
-            sol = _motion_wrenches(first, fast, Q[i], V[i], A[i], path.contacts, solver, U[i], data)
+            here = _unloading_friction(contacts, feet, U[i])
+            sol = _motion_wrenches(first, fast, Q[i], V[i], A[i], here, solver, U[i], data)
         except InfeasibleStance:
             continue
         tau[i], W[i], bmax[i] = sol.tau, sol.wrenches, sol.brlv_max
@@ -1166,15 +1230,25 @@ def time_trajectory(
 
 
 def hold_trajectory(
-    robot: Robot, state: RobotState, duration: float, *, dt: float = 0.01, solver: str = "daqp"
+    robot: Robot,
+    state: RobotState,
+    duration: float,
+    *,
+    dt: float = 0.01,
+    solver: str = "daqp",
+    friction_cone: str = FOOT_FRICTION_CONE,
+    friction_scale: float = FOOT_FRICTION_SCALE,
 ) -> Trajectory:
-    """A static hold of key pose ``state`` for ``duration`` [s] (its contacts, its torques)."""
+    """A static hold of key pose ``state`` for ``duration`` [s] (its contacts, its torques;
+    the feet's wrenches within ``friction_cone`` and ``friction_scale``, as
+    :func:`time_trajectory`'s)."""
     n = max(round(duration / dt) + 1, 2)
     times = np.linspace(0.0, duration, n)
     contacts = tuple(c for c in state.contacts if _loaded(state, c.limb))
     sol = dynamic_wrenches(
         instantaneous_robot(robot), state.q, np.zeros(robot.model.nv),
-        np.zeros(robot.model.nv), contacts, solver,
+        np.zeros(robot.model.nv), foot_friction(robot, contacts, friction_cone, friction_scale),
+        solver,
     )  # fmt: skip
     arrays = (
         times,
@@ -1335,6 +1409,8 @@ def timing_window(
     bisections: int = 5,
     solver: str = "daqp",
     sustained: bool = False,
+    friction_cone: str = FOOT_FRICTION_CONE,
+    friction_scale: float = FOOT_FRICTION_SCALE,
 ) -> TimingResult:
     """Search the motion time T satisfying both torque limits (paper, IV-B).
 
@@ -1349,7 +1425,7 @@ def timing_window(
         samples: time samples per trajectory.
         bisections: bisection steps per boundary.
         solver: QP solver.
-        sustained: see :func:`time_trajectory`.
+        sustained, friction_cone, friction_scale: see :func:`time_trajectory`.
     """
     t0 = time.perf_counter()
     cache: dict[float, TorquePeaks] = {}
@@ -1357,8 +1433,9 @@ def timing_window(
     def peaks(T: float) -> TorquePeaks:
         if T not in cache:
             tr = time_trajectory(
-                robot, path, T, samples=samples, solver=solver, sustained=sustained
-            )
+                robot, path, T, samples=samples, solver=solver, sustained=sustained,
+                friction_cone=friction_cone, friction_scale=friction_scale,
+            )  # fmt: skip
             cache[T] = torque_peaks(robot, tr, hold=hold)
         return cache[T]
 
@@ -1451,6 +1528,8 @@ def plot_knee_torques(
 __all__ = [
     "AVERAGE_RATIO",
     "AVERAGE_WINDOW",
+    "FOOT_FRICTION_CONE",
+    "FOOT_FRICTION_SCALE",
     "LiftOff",
     "MotionPath",
     "SwingPath",
@@ -1460,6 +1539,7 @@ __all__ = [
     "build_dynamic_wrench_qp",
     "connect",
     "dynamic_wrenches",
+    "foot_friction",
     "hold_trajectory",
     "lift_off",
     "moving_average",

@@ -36,6 +36,9 @@ HRP2_MASS = 58.0
 #: The paper's F_cst for hands and feet [N, N m] (normal force only).
 F_CST_HAND = (0.0, 0.0, 50.0, 0.0, 0.0, 0.0)
 F_CST_FOOT = (0.0, 0.0, 500.0, 0.0, 0.0, 0.0)
+#: Friction models of :class:`TFMLimits`: Eq. 3's per-axis bounds, or the octagon inscribed
+#: in Coulomb's circular cone.
+FRICTION_CONES = ("pyramid", "octagon")
 #: The paper's hand allowance F0 on the ladders [N, N m].
 F0_HAND_LADDER = (50.0, 50.0, 50.0, 10.0, 10.0, 10.0)
 
@@ -52,6 +55,14 @@ class TFMLimits:
         bilateral: whether ``b- = 1`` in the normal-force row (see module docstring).
         f0: allowance F0 [N, N m], shape (6,), contact frame, non-negative.
         f_cst: constant F_cst of the BRLV normaliser [N, N m], shape (6,), non-negative.
+        friction_cone: ``"pyramid"`` (default): Eq. 3 as written, ``|f_x|, |f_y| <= mu_xy
+            f_z + f0`` separately, which lets the tangential force reach ``sqrt(2) mu_xy f_z``
+            diagonally; ``"octagon"``: the regular octagon inscribed in the circular cone
+            ``|f_t| <= mu_xy f_z + f0`` (:data:`FRICTION_CONES`), for a contact whose friction
+            is Coulomb's, as PyBullet's (the connector times the executed motions with it).
+        friction_scale: share of ``mu_xy`` (and of ``f0_x``, ``f0_y``) that the friction rows
+            allow, in (0, 1]: below 1 it keeps the tangential force off the slipping limit;
+            ``F_max`` (the BRLV normaliser) is unchanged.
     """
 
     mu_xy: float = 0.3
@@ -61,6 +72,8 @@ class TFMLimits:
     bilateral: bool = False
     f0: np.ndarray = field(default_factory=lambda: np.zeros(6))
     f_cst: np.ndarray = field(default_factory=lambda: np.array(F_CST_FOOT))
+    friction_cone: str = "pyramid"
+    friction_scale: float = 1.0
 
     def __post_init__(self):
         for name in ("mu_xy", "mu_z", "l_x", "l_y"):
@@ -74,6 +87,16 @@ class TFMLimits:
         if not isinstance(self.bilateral, bool | np.bool_):
             raise InvalidInput("bilateral", self.bilateral, "must be a bool")
         object.__setattr__(self, "bilateral", bool(self.bilateral))
+        if self.friction_cone not in FRICTION_CONES:
+            raise InvalidInput(
+                "friction_cone", self.friction_cone, f"must be one of {FRICTION_CONES}"
+            )
+        fs = self.friction_scale
+        if isinstance(fs, bool) or not isinstance(fs, int | float | np.floating | np.integer):
+            raise InvalidInput("friction_scale", fs, "must be a number")
+        if not 0.0 < float(fs) <= 1.0:
+            raise InvalidInput("friction_scale", fs, "must be in (0, 1]")
+        object.__setattr__(self, "friction_scale", float(fs))
         for name in ("f0", "f_cst"):
             arr = _readonly(getattr(self, name), (6,), name)
             if np.any(arr < 0):
@@ -92,7 +115,10 @@ class TFMLimits:
 
         Returns:
             C: shape (11, 6); d: shape (11,) [N, N m]. The trivial upper normal row
-            (``f_z <= f_z + f0_z``) is left out.
+            (``f_z <= f_z + f0_z``) is left out. The four friction rows allow ``s mu_xy``,
+            ``s = friction_scale``; with ``friction_cone="octagon"`` they are scaled by
+            ``cos(pi/8)`` too and four diagonal rows ``(+-f_x +- f_y) / sqrt(2) <= s
+            cos(pi/8) (mu_xy f_z + min(f0_x, f0_y))`` follow: (15, 6), (15,).
         """
         m_plus = self._m_column(1.0)
         m_minus = self._m_column(1.0 if self.bilateral else 0.0)
@@ -103,6 +129,19 @@ class TFMLimits:
         keep = [0, 1, 3, 4, 5]
         C = np.vstack([upper[keep], lower])
         d = np.concatenate([self.f0[keep], self.f0])
+        rows = [0, 1, 5, 6]  # +f_x, +f_y, -f_x, -f_y
+        c = self.friction_scale
+        if self.friction_cone == "octagon":
+            c *= np.cos(np.pi / 8.0)  # facet distance of the octagon inscribed in the circle
+        if c != 1.0:
+            C[rows, 2] *= c
+            d[rows] *= c
+        if self.friction_cone == "octagon":
+            diag = np.zeros((4, 6))
+            diag[:, :2] = np.array([[1, 1], [1, -1], [-1, 1], [-1, -1]]) / np.sqrt(2.0)
+            diag[:, 2] = -c * self.mu_xy
+            C = np.vstack([C, diag])
+            d = np.concatenate([d, np.full(4, c * min(self.f0[0], self.f0[1]))])
         return C, d
 
     def f_max(self) -> np.ndarray:
@@ -155,12 +194,15 @@ class TFMLimits:
             "bilateral": self.bilateral,
             "f0": self.f0.tolist(),
             "f_cst": self.f_cst.tolist(),
+            **({} if self.friction_cone == "pyramid" else {"friction_cone": self.friction_cone}),
+            **({} if self.friction_scale == 1.0 else {"friction_scale": self.friction_scale}),
         }
 
     @classmethod
     def from_dict(cls, d: dict) -> TFMLimits:
         """Inverse of :meth:`to_dict`; unknown keys raise ``InvalidInput``."""
         allowed = {"mu_xy", "mu_z", "l_x", "l_y", "bilateral", "f0", "f_cst"}
+        allowed |= {"friction_cone", "friction_scale"}
         if not isinstance(d, dict):
             raise InvalidInput("limits", d, "must be a mapping")
         extra = set(d) - allowed

@@ -86,10 +86,11 @@ Measurements, at every ``record_every`` steps: applied joint torques [N m]; cont
 in the planned contact frames [N, N m] (feet: sum of ``p.getContactPoints`` normal and lateral
 forces with their moments about the contact point; hands: ``p.getConstraintState``, the
 force on the robot in world axes and the moment about the contact point in the constraint's
-frame, which is the planned contact frame); slip of each contact (distance [m] of its contact
-frame from the planned position; a released contact whose load ends before the motion does,
-see :func:`planner.connector.connect`, is free from then on: ``nan``, and a hand's constraint
-is removed); base position and tilt; the measured BRLV
+frame, which is the planned contact frame); slip of each contact (a hand: distance [m] of its
+contact frame from the planned position; a foot: that displacement in the contact plane, its
+normal part being the foot's separation from the surface; a released contact whose load
+ends before the motion does, see :func:`planner.connector.connect`, is free from then on:
+``nan``, and a hand's constraint is removed); base position and tilt; the measured BRLV
 (:func:`planner.brlv.compute_brlv` of the applied torques and measured wrenches). A fall is a
 base drop of more than ``fall_height`` below the planned base height or a tilt of more than
 ``fall_tilt`` from the planned base orientation; the run stops there.
@@ -159,6 +160,18 @@ class ExecutorConfig:
             motion (its landing). Without it, on the G1-sized step ladder at 0.4 x, the right
             foot's swing onto step 2 (6.1 s) landed 21 mm from its foothold, the executor's
             landing limit being 20 mm.
+        release_servo: the same correction, over the whole motion, for a foot released
+            during it (a remove: loaded, unloaded on its contact, then lifted), so that its
+            leg's joint targets agree with where the foot stands from the measured base.
+            Without it, on the step ladder (1.0 x, ladder at 0.35 m) the left foot leaving
+            the floor was dragged 40 mm over the floor in the last 0.3 s of its unloading
+            (50-150 N left; its planned pose moved 4 mm).
+        early_lift_load: a foot off its contact by more than ``slip_limit`` (along the
+            normal) while its planned wrench bound ``u`` (``Trajectory.wrench_bounds``, the
+            share of ``F_max`` it may carry) is above this has lifted off early: the run fails.
+            Below it the foot is being released (measured: the left foot leaving the floor at
+            1.0 x, ladder at 0.35 m, peeled off over its last 40 N, ``u`` < 0.05, its sole
+            centre 28 mm up; the slip counted then, in 3-D, failed the segment).
         sole_boxes: feet whose URDF collision is only corner spheres (G1) get the box those
             spheres span (:func:`planner.pybullet_world.sole_box_urdf`); Talos's mesh feet are
             unchanged. Without it a G1 foot on a step-ladder tread, heel overhanging, stood
@@ -195,6 +208,8 @@ class ExecutorConfig:
     hand_servo: bool = True
     hand_servo_damping: float = 1e-4
     foot_servo: bool = True
+    release_servo: bool = True
+    early_lift_load: float = 0.1
     sole_boxes: bool = True
     average_limit: bool = True
 
@@ -204,7 +219,8 @@ class ExecutionReport:
     """Outcome of :func:`execute`.
 
     Attributes:
-        success: no fall, no lost grasp, every contact's slip below ``slip_limit``, and the
+        success: no fall, no lost grasp, every contact's slip below ``slip_limit``, no foot
+            lifted off while loaded (``max_separation``), and the
             swing limb at its target at the end of the motion (a hand within ``grasp_slip``,
             where it grasps; a foot within ``slip_limit``).
         reason: what happened.
@@ -225,7 +241,14 @@ class ExecutionReport:
         tau: applied torques [N m], (N, nu).
         wrenches: measured contact wrenches [N, N m], (N, k, 6), planned contact frames
             (``contact_limbs`` order).
-        slip: slip [m] per contact, (N, k) (``nan`` once a released contact is free).
+        slip: slip [m] per contact, (N, k) (``nan`` once a released contact is free): a
+            hand's drift from its planned position; a foot's displacement in its contact
+            plane (sliding).
+        separation: a foot's displacement [m] along its contact normal, off the surface
+            (> 0), (N, k) (0 for hands, ``nan`` once free).
+        max_separation: largest separation [m] per foot: a foot that lifts off before its
+            planned release, while its planned wrench bound is still above
+            ``ExecutorConfig.early_lift_load``, by more than ``slip_limit``, fails the run.
         base_position: base position [m], world, (N, 3).
         base_tilt: base tilt [rad] from the planned orientation, (N,).
         brlv_max: measured ``max |BRLV|`` [-], (N,).
@@ -249,6 +272,8 @@ class ExecutionReport:
     tau: np.ndarray
     wrenches: np.ndarray
     slip: np.ndarray
+    separation: np.ndarray
+    max_separation: dict
     base_position: np.ndarray
     base_tilt: np.ndarray
     brlv_max: np.ndarray
@@ -268,6 +293,7 @@ class ExecutionReport:
             "fall": self.fall,
             "lost_grasp": list(self.lost_grasp),
             "max_slip": {k: float(v) for k, v in self.max_slip.items()},
+            "max_separation": {k: float(v) for k, v in self.max_separation.items()},
             "landing_error": None if np.isnan(self.landing_error) else self.landing_error,
             "peak_tau_ratio": self.peak_tau_ratio,
             "peak_average_ratio": self.peak_average_ratio,
@@ -278,7 +304,8 @@ class ExecutionReport:
             "contact_limbs": list(self.contact_limbs),
         }
         if series:
-            for name in ("times", "tau", "wrenches", "slip", "base_position", "base_tilt"):
+            names = ("times", "tau", "wrenches", "slip", "separation", "base_position")
+            for name in (*names, "base_tilt"):
                 d[name] = np.nan_to_num(getattr(self, name)).tolist()
             d["brlv_max"] = np.nan_to_num(self.brlv_max).tolist()
         return d
@@ -631,7 +658,11 @@ class Executor:
         n_motion = round(traj.duration / dt)
         n_after = round(cfg.hold_after / dt)
         base_link = self.world.link_names[0]
-        rec: dict[str, list] = {k: [] for k in ("t", "tau", "w", "slip", "base", "tilt", "brlv")}
+        keys = ("t", "tau", "w", "slip", "sep", "base", "tilt", "brlv")
+        rec: dict[str, list] = {k: [] for k in keys}
+        bounds = None if traj.wrench_bounds is None else np.asarray(traj.wrench_bounds)
+        n_u = len(traj.times)
+        early: list[str] = []  # feet off their contact while still planned to carry load
         frames = []
         camera = cfg.camera
         fall, lost, reason = False, [], ""
@@ -653,8 +684,18 @@ class Executor:
         closing = traj.swing_target is not None and robot.limb(traj.swing_limb).kind == "hand"
         swing_foot = traj.swing_target is not None and not closing
         servo = (
-            _SwingServo(robot, traj, cfg)
+            _SwingServo(robot, traj, cfg, traj.swing_limb)
             if (closing and cfg.hand_servo) or (swing_foot and cfg.foot_servo)
+            else None
+        )
+        released = [
+            ct.limb
+            for ct, t_free in zip(contacts, free_from, strict=True)
+            if np.isfinite(t_free) and robot.limb(ct.limb).kind == "foot"
+        ]
+        release_servo = (
+            _SwingServo(robot, traj, cfg, released[0])
+            if cfg.release_servo and len(released) == 1 and balance is not None
             else None
         )
         for step in range(-n_settle, n_motion + n_after + 1):
@@ -675,6 +716,8 @@ class Executor:
                 qa, dqa = q[self._qidx], v[6:]
             if servo is not None and balance is not None and not landed:
                 qa_ref = qa_ref + servo.correction(q, i0 if a < 0.5 else i0 + 1)
+            if release_servo is not None and 0.0 <= t <= traj.duration:
+                qa_ref = qa_ref + release_servo.correction(q, i0 if a < 0.5 else i0 + 1)
             tau = ff + kp * (qa_ref - qa) + kd * (dqa_ref - dqa)
             if balance is not None:
                 tau += balance.torques(q, v, i0 if a < 0.5 else i0 + 1)
@@ -701,17 +744,28 @@ class Executor:
             q_base_ref = (1 - a) * data_q[i0, :3] + a * data_q[i0 + 1, :3]
             R_base_ref = pin.Quaternion(data_q[i0 if a < 0.5 else i0 + 1, 3:7]).matrix()
             tilt = _quat_angle(R, R_base_ref)
-            slip, wr = [], []
-            for ct, t_free in zip(contacts, free_from, strict=True):
+            slip, sep, wr = [], [], []
+            for kc, (ct, t_free) in enumerate(zip(contacts, free_from, strict=True)):
                 hand = robot.limb(ct.limb).kind == "hand"
                 if t > t_free:
                     if hand:
                         self._detach(ct.limb)
                     slip.append(np.nan)
+                    sep.append(np.nan)
                     wr.append(np.zeros(6))
                     continue
                 cp, _ = self.contact_pose(ct.limb)
-                slip.append(float(np.linalg.norm(cp - ct.position)))
+                off = cp - ct.position
+                if hand:  # a grasp's drift, in any direction
+                    slip.append(float(np.linalg.norm(off)))
+                    sep.append(0.0)
+                else:  # a foot: sliding in the contact plane; off it along the normal
+                    gap = float(off @ ct.normal)
+                    slip.append(float(np.linalg.norm(off - gap * ct.normal)))
+                    sep.append(gap)
+                    u = 1.0 if bounds is None else float(bounds[min(i0 + round(a), n_u - 1), kc])
+                    if gap > slip_limit and u > cfg.early_lift_load and ct.limb not in early:
+                        early.append(ct.limb)
                 wr.append(self._hand_wrench(ct) if hand else self._foot_wrench(ct))
                 if hand and ct.limb in self._constraints and slip[-1] > cfg.grasp_slip:
                     self._detach(ct.limb)
@@ -721,6 +775,7 @@ class Executor:
             rec["tau"].append(tau)
             rec["w"].append(wr)
             rec["slip"].append(slip)
+            rec["sep"].append(sep)
             rec["base"].append(pos)
             rec["tilt"].append(tilt)
             rec["brlv"].append(brlv)
@@ -736,6 +791,7 @@ class Executor:
         wall = time.perf_counter() - t_wall
         tau_arr = np.array(rec["tau"])
         slip_arr = np.array(rec["slip"]).reshape(len(rec["t"]), len(contacts))
+        sep_arr = np.array(rec["sep"]).reshape(len(rec["t"]), len(contacts))
         ratio = np.abs(tau_arr) / tau_max
         max_slip = {lb: float(np.nanmax(slip_arr[:, k], initial=0.0)) for k, lb in enumerate(limbs)}
         slipped = [lb for lb, s in max_slip.items() if s > slip_limit]
@@ -745,7 +801,7 @@ class Executor:
             if not landing < (cfg.grasp_slip if hand else slip_limit):
                 missed = f"{'grasp not made' if hand else 'landing missed'}: {traj.swing_limb} "
                 missed += f"{landing * 1e3:.0f} mm from its target"
-        success = not fall and not lost and not slipped and missed is None
+        success = not fall and not lost and not slipped and not early and missed is None
         if not reason:
             if missed:
                 reason = missed
@@ -753,6 +809,8 @@ class Executor:
                 reason = f"lost grasp: {', '.join(sorted(set(lost)))}"
             elif slipped:
                 reason = f"slip above {slip_limit * 1e3:.0f} mm: {', '.join(slipped)}"
+            elif early:
+                reason = f"lifted off while loaded: {', '.join(early)}"
             else:
                 reason = "ok"
         arrays = [
@@ -760,6 +818,7 @@ class Executor:
             tau_arr,
             np.array(rec["w"]).reshape(len(rec["t"]), len(contacts), 6),
             slip_arr,
+            sep_arr,
             np.array(rec["base"]),
             np.array(rec["tilt"]),
             np.array(rec["brlv"]),
@@ -783,9 +842,15 @@ class Executor:
             tau=arrays[1],
             wrenches=arrays[2],
             slip=arrays[3],
-            base_position=arrays[4],
-            base_tilt=arrays[5],
-            brlv_max=arrays[6],
+            separation=arrays[4],
+            max_separation={
+                lb: float(np.nanmax(sep_arr[:, k], initial=0.0))
+                for k, lb in enumerate(limbs)
+                if robot.limb(lb).kind == "foot"
+            },
+            base_position=arrays[5],
+            base_tilt=arrays[6],
+            brlv_max=arrays[7],
             contact_limbs=tuple(limbs),
             frames=tuple(frames),
         )
@@ -848,12 +913,12 @@ class AverageLimiter:
 
 
 class _SwingServo:
-    """Joint-target corrections that keep a swinging limb on its planned world pose, through
-    the limb's own joints (``ExecutorConfig.hand_servo``, ``foot_servo``)."""
+    """Joint-target corrections that keep a limb on its planned world pose, through the limb's
+    own joints (``ExecutorConfig.hand_servo``, ``foot_servo``, ``release_servo``)."""
 
-    def __init__(self, robot: Robot, traj: Trajectory, cfg: ExecutorConfig):
+    def __init__(self, robot: Robot, traj: Trajectory, cfg: ExecutorConfig, limb: str):
         m = robot.model
-        lb = robot.limb(traj.swing_limb)
+        lb = robot.limb(limb)
         self.model, self.data = m, m.createData()
         self.fid = lb.frame_id
         own = [m.getJointId(j) for j in lb.own_joints]

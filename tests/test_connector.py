@@ -11,6 +11,7 @@ import pytest
 
 from planner.collision import CollisionChecker
 from planner.connector import (
+    FOOT_FRICTION_SCALE,
     connect,
     dynamic_wrenches,
     moving_average,
@@ -200,6 +201,40 @@ def test_fast_swing_is_reported_infeasible():
     # 0.7 s: the key poses on rail_*/6 at 0.95 m put 0.8 s exactly at the limit (1.0000)
     p = torque_peaks(robot, time_trajectory(robot, paths()[1], 0.7, samples=41))
     assert not p.feasible and p.instantaneous > 1.0
+
+
+def _foot_friction_use(robot, traj) -> float:
+    """Largest ``|f_t| / (s mu_xy f_z)`` [-] over the feet's samples of ``traj``, with ``s`` the
+    allowed share: ``FOOT_FRICTION_SCALE`` times the foot's wrench bound ``u`` while it ramps
+    (``u < 1``); samples with ``f_z < 1 N`` or ``u < 0.01`` (the 1e-3 floor) left out."""
+    worst = 0.0
+    for k, c in enumerate(traj.contacts):
+        if robot.limb(c.limb).kind != "foot":
+            continue
+        W, u = traj.wrenches[:, k], np.minimum(traj.wrench_bounds[:, k], 1.0)
+        keep = traj.contact_feasible & (W[:, 2] > 1.0) & (u >= 0.01)
+        share = FOOT_FRICTION_SCALE * u[keep] * c.limits.mu_xy * W[keep, 2]
+        worst = max(worst, float(np.max(np.hypot(W[keep, 0], W[keep, 1]) / share)))
+    return worst
+
+
+def test_timed_feet_stay_inside_the_scaled_coulomb_cone():
+    """The executed motions ask the feet for tangential forces inside Coulomb's circular cone
+    (PyBullet's), 0.8 of mu, and an unloading foot for proportionally less: checked on the
+    climbing step's three transitions (a foot's remove, its swing, its loading). Eq. 3's
+    per-axis bounds (the key poses') used for timing exceed that on the same paths."""
+    _, robot, _ = climb_step_key_poses()
+    for path in paths():
+        traj = time_trajectory(robot, path, 3.0, samples=31)
+        assert traj.contact_feasible.all()
+        assert _foot_friction_use(robot, traj) <= 1.0 + 1e-6
+    box = []
+    for path in paths():
+        traj = time_trajectory(
+            robot, path, 3.0, samples=31, friction_cone="pyramid", friction_scale=1.0
+        )
+        box.append(_foot_friction_use(robot, traj))
+    assert max(box) > 1.05
 
 
 def test_plot_knee_torques_writes_png(tmp_path):

@@ -96,3 +96,39 @@ def test_cached_normalised_rows_equal_the_formula(lim):
     for arr in (lim.f_max_readonly, Cn, dn):
         assert not arr.flags.writeable
     assert lim.normalised_inequalities is lim.normalised_inequalities  # computed once
+
+
+def _tangential_capacity(lim: TFMLimits, angle: float, fz: float = 100.0) -> float:
+    """Largest |f_t| [N] in direction ``angle`` [rad] with ``C F <= d`` at normal force fz."""
+    C, d = lim.inequalities()
+    u = np.array([np.cos(angle), np.sin(angle), 0, 0, 0, 0])
+    base = np.array([0, 0, fz, 0, 0, 0])
+    coef, room = C @ u, d - C @ base
+    return float(np.min(room[coef > 1e-12] / coef[coef > 1e-12]))
+
+
+@pytest.mark.parametrize("f0", [np.zeros(6), np.array([8.0, 8.0, 0, 0, 0, 0])])
+def test_octagon_friction_is_inside_the_coulomb_cone(f0):
+    """Eq. 3's box reaches sqrt(2) (mu f_z + f0) diagonally; the octagon never leaves the
+    circle mu f_z + f0 and loses at most 1 - cos(pi/8) of it, in every direction."""
+    box = TFMLimits(mu_xy=0.3, f0=f0)
+    octagon = TFMLimits(mu_xy=0.3, f0=f0, friction_cone="octagon")
+    radius = 0.3 * 100.0 + f0[0]
+    angles = np.linspace(0.0, 2 * np.pi, 145)  # 2.5 deg: the vertices at 22.5 + k 45 deg
+    cap = np.array([_tangential_capacity(octagon, a) for a in angles])
+    assert np.all(cap <= radius * (1 + 1e-9))
+    assert np.all(cap >= radius * np.cos(np.pi / 8) * (1 - 1e-9))
+    assert cap.max() == pytest.approx(radius)  # the octagon's vertices are on the circle
+    assert _tangential_capacity(box, np.pi / 4) == pytest.approx(np.sqrt(2) * radius)
+    # the other rows (normal force, CoP, torsion) are Eq. 3's
+    np.testing.assert_array_equal(octagon.inequalities()[0][2:5], box.inequalities()[0][2:5])
+
+
+def test_friction_cone_round_trips_and_rejects_unknown_names():
+    lim = TFMLimits(mu_xy=0.4, friction_cone="octagon")
+    back = TFMLimits.from_dict(lim.to_dict())
+    assert (back.friction_cone, back.mu_xy) == ("octagon", 0.4)
+    np.testing.assert_array_equal(back.inequalities()[0], lim.inequalities()[0])
+    assert "friction_cone" not in TFMLimits().to_dict()  # plan files unchanged by default
+    with pytest.raises(InvalidInput, match=r"friction_cone.*pyramid"):
+        TFMLimits(friction_cone="circle")

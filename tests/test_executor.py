@@ -141,6 +141,17 @@ def test_released_foot_that_lifts_off_is_not_a_slip():
     assert np.all(np.isfinite(rep.slip[:, others]))
     assert rep.success, rep.reason
     assert rep.max_slip["right_foot"] < 0.02
+    # the foot's displacement split: sliding in the contact plane, separation along the normal
+    assert set(rep.max_separation) == {"left_foot", "right_foot"}
+    assert np.all(np.isnan(rep.separation[rep.times > t_free, k]))
+    assert rep.max_separation["right_foot"] < 0.02
+    # the same motion with the foot planned to stay loaded to the end: it leaves its contact
+    # while loaded, which the executor reports as an early lift-off (not hidden as a release)
+    loaded = dataclasses.replace(tr, wrench_bounds=np.ones_like(tr.wrench_bounds))
+    early = execute(robot, loaded, scene.bodies)
+    assert not early.success
+    assert early.reason == "lifted off while loaded: right_foot", early.reason
+    assert early.max_separation["right_foot"] > 0.02
 
 
 def test_com_balance_with_grasps_hands_push_horizontally_feet_vertically():
@@ -264,30 +275,35 @@ def test_com_balance_scales_the_hands_share_to_the_joints_headroom():
 
 
 def test_hand_servo_makes_the_grasp_the_base_drift_would_miss():
-    """Segment 13 of the 0.6 step-ladder plan (a right-hand swing to the rail, timing window
-    [4.9, 8] s): with the arm tracking only its joint angles the floating base drifts ~2 cm
-    and tilts up to 0.06 rad and the hand stops > 3 cm from the rail (grasp not made); with
-    ``hand_servo`` (the arm corrected toward the planned world pose of the hand) it lands
-    within the grasp tolerance, without a fall or slipping supports. The motors' sustained
-    limit is off here (``average_limit=False``): this swing's executed torques reach a trailing
-    3 s mean of 1.32 ``tau_max``, and under that limit the robot (with the servo) falls at
-    2.8 s; the servo's effect is on the hand's path, which this test is about."""
+    """Segment 13 of the 0.6 step-ladder plan (a right-hand swing to the rail), timed at 6.47 s
+    with Eq. 3's per-axis friction bounds on the feet (``friction_cone="pyramid"``, as before
+    the connector timed with the octagon inside PyBullet's cone: window [4.94, 8] s; with
+    the default octagon at 0.8 mu its 3 s average is 1.03, no window, and with the whole
+    octagon the robot falls at 6.24 s with the servo, the swing's supports being at their
+    limits either way): with the arm tracking only its joint angles the floating
+    base drifts ~2 cm and tilts up to 0.06 rad and the hand stops > 3 cm from the rail (grasp
+    not made); with ``hand_servo`` (the arm corrected toward the planned world pose of the
+    hand) it lands within the grasp tolerance, without a fall or slipping supports. The
+    motors' sustained limit is off here (``average_limit=False``): this swing's executed
+    torques reach a trailing 3 s mean of 1.32 ``tau_max``, and under that limit the robot
+    (with the servo) falls at 2.8 s; the servo's effect is on the hand's path, which this
+    test is about."""
     from test_connector import step_ladder_06_plan
 
-    from planner.executor import Executor
-    from planner.playback import execute_segment
+    from planner.connector import connect
 
     scene, robot, states = step_ladder_06_plan()
     a, b = states[13], states[14]
     assert (a.phase, b.phase, b.target_limb) == ("remove", "reach", "right_hand")
+    path = connect(robot, a, b, scene.bodies)
+    traj = time_trajectory(robot, path, 6.47, dt=0.01, friction_cone="pyramid", friction_scale=1.0)
+    assert traj.contact_feasible.all()
     landing = {}
     for servo in (False, True):
         cfg = ExecutorConfig(hand_servo=servo, average_limit=False)
-        with Executor(robot, scene.bodies, cfg) as ex:
-            seg = execute_segment(ex, robot, a, b, scene.bodies)
-        assert seg.window is not None
-        landing[servo] = seg.report.landing_error
+        rep = execute(robot, traj, scene.bodies, cfg)
+        landing[servo] = rep.landing_error
         if servo:
-            assert seg.success, seg.reason
-            assert not seg.report.fall and max(seg.report.max_slip.values()) < 0.02
+            assert rep.success, rep.reason
+            assert not rep.fall and max(rep.max_slip.values()) < 0.02
     assert landing[False] > cfg.grasp_slip > landing[True], landing
