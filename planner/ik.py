@@ -429,6 +429,14 @@ def _actuated_limits(robot) -> tuple[np.ndarray, np.ndarray]:
     return out
 
 
+def _clearance_violation(clearance: float, clearance_tol: float) -> float:
+    """The clearance deficit ``-clearance`` [m] in units of ``clearance_tol`` [m]: above 1
+    exactly when ``clearance < -clearance_tol`` (``inf`` with ``clearance_tol`` 0)."""
+    if clearance_tol > 0:
+        return -clearance / clearance_tol
+    return np.inf if clearance < 0 else 0.0
+
+
 def _solve_step(P, g, G, h, lb, ub, solver):
     """QP step, checked; on failure a retry with non-negative ``h``, then damped least squares.
 
@@ -542,7 +550,10 @@ def solve_ik(
         reach_margin: a target farther than ``limb.length + reach_margin`` [m] from the
             limb's first joint (at ``q_init``) is unreachable; default 10% of the length.
         stall_iterations: stop when the largest normalised error has not improved by 1% in
-            this many iterations.
+            this many iterations: the contact and CoM errors over their tolerances, and at
+            an iterate meeting them but not the clearance, the clearance deficit over
+            ``clearance_tol`` (so both are above 1 exactly when the iterate has not
+            converged; a start on the targets inside a body is not the best iterate).
         soft_targets: poses (limb contact frame -> world pose) pursued with weight
             ``soft_weight`` relative to the contacts and left out of the convergence test:
             used to keep a free limb near where it was instead of letting it drift.
@@ -669,6 +680,9 @@ def solve_ik(
                 dist = lin.pairs.dist
                 clearance = float(dist.min()) if len(dist) else np.inf
         hard_ok = score <= 1.0 and clearance >= -clearance_tol
+        violation = score  # the stall test's progress measure: hard_ok <=> violation <= 1
+        if score <= 1.0 and not hard_ok:  # contacts and CoM met, the clearance is not
+            violation = _clearance_violation(clearance, clearance_tol)
         # with the gravity task, iterate on while it still progresses (gravity_tol per step)
         grav_done = not n_grav or grav_prev - grav_res < gravity_tol * grav_prev
         grav_prev = grav_res
@@ -678,9 +692,9 @@ def solve_ik(
             break
         if hard_ok or not grav_done:
             since_best = 0
-            best = min(best, score)
-        elif score < 0.99 * best:
-            best, since_best = score, 0
+            best = min(best, violation)
+        elif violation < 0.99 * best:
+            best, since_best = violation, 0
         else:
             since_best += 1
             if since_best >= stall_iterations:

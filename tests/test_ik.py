@@ -116,6 +116,35 @@ def test_box_across_the_arm_is_not_penetrated():
     _check_reached(robot, result, contacts)
 
 
+def test_pushing_out_of_a_penetration_is_progress_for_the_stall_test():
+    """Started on its targets but 2 cm inside a box, the IK converges (9 iterations) with the
+    default stall test (8 iterations): the contact error rises while the arm leaves the box,
+    and the progress measure counts the clearance deficit (in clearance_tol units) of an
+    iterate with the contacts met; with the contact error alone, the start's error is the
+    best and the IK stalls after 8 iterations."""
+    robot = load_robot("talos")
+    hand = _frame(robot, robot.q_reference, "right_hand")
+    goal = hand.translation + np.array([0.35, 0.05, 0.35])
+    contacts = [
+        _target(robot, "left_foot"),
+        _target(robot, "right_foot"),
+        ContactState("right_hand", goal, hand.rotation),
+    ]
+    com = _com(robot, robot.q_reference)
+    free = solve_ik(robot, contacts, com, robot.q_reference)
+    m = robot.model
+    d = m.createData()
+    pin.forwardKinematics(m, d, free.q)
+    elbow = d.oMi[m.getJointId("arm_right_4_joint")].translation
+    box = Box([0.08, 0.08, 0.08], elbow + np.array([0.0, -0.06, 0.0]), name="obstacle")
+    assert CollisionChecker(robot, [box]).min_clearance(free.q, self_collision=False).value < -0.02
+    result = solve_ik(robot, contacts, com, free.q, [box], stall_iterations=8)
+    assert result.converged, result.message
+    assert result.iterations > 8
+    assert result.min_clearance >= -1e-3
+    _check_reached(robot, result, contacts)
+
+
 def test_target_out_of_reach_raises_naming_the_limb():
     """A hand target far beyond the arm's length raises UnreachableContact naming the limb."""
     robot = load_robot("talos")
