@@ -120,7 +120,7 @@ def main(argv=None) -> None:
     ap.add_argument("--max-backtracks", type=int, default=None)
     ap.add_argument("--max-states", type=int, default=None)
     ap.add_argument(
-        "--ik-stall", type=int, default=None, help="reach IK stall iterations (default 20)"
+        "--ik-stall", type=int, default=None, help="reach IK stall iterations (default 10)"
     )
     ap.add_argument(
         "--ik-max-iterations", type=int, default=None, help="reach IK iteration cap (200)"

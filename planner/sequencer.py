@@ -93,8 +93,14 @@ class SequencerConfig:
         approach_distance: stand-off of the IK's approach seed along the normal [m].
         ik_max_iterations: iteration cap of the reach IK calls.
         ik_stall_iterations: the reach IK calls stop after this many iterations without a 1 %
-            improvement (the IK's default 8 stopped a two-hand reach from the floor that
-            converges in 20 iterations).
+            improvement (:func:`planner.ik.solve_ik` ``stall_iterations``). 20 before the
+            IK's progress measure counted the clearance deficit of an iterate on its
+            targets (the IK's default 8 had stopped a two-hand reach from the floor that
+            converges in 20 iterations); with it, measured: 10 plans the step ladder at
+            0.6 x, the car entry at 1.0 x and the G1 step ladder as 20 does (same states)
+            and the G1 vertical ladder (70 states, 13 backtracks instead of 18), at 0.79 x
+            the step ladder's plan time; 8 leaves the G1 vertical ladder without a plan
+            (budget of 300 states spent).
         goal_height: overrides ``scene.goal["height"]`` [m] when set.
         start_stance: name of the scene stance to start from.
         reach_steps: the reach IK's homotopy seed moves the limb to the candidate through
@@ -162,7 +168,7 @@ class SequencerConfig:
     f_cst_scaling: str = "mass"
     approach_distance: float = 0.05
     ik_max_iterations: int = 200
-    ik_stall_iterations: int = 20
+    ik_stall_iterations: int = 10
     goal_height: float | None = None
     start_stance: str = "start"
     reach_steps: int = 3
