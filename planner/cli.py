@@ -293,6 +293,12 @@ def plan_main(argv=None) -> int:
         action="store_true",
         help="after a failed remove try the next limbs before backtracking (SequencerConfig)",
     )
+    ap.add_argument(
+        "--ik-stall",
+        type=int,
+        default=SequencerConfig.ik_stall_iterations,
+        help="reach IK stall iterations (SequencerConfig.ik_stall_iterations)",
+    )
     ap.add_argument("--execute", action="store_true", help="execute the plan in PyBullet")
     args = ap.parse_args(argv)
     console = Console(width=110)
@@ -301,6 +307,7 @@ def plan_main(argv=None) -> int:
         for flag, value in (
             ("--max-states", args.max_states),
             ("--max-backtracks", args.max_backtracks),
+            ("--ik-stall", args.ik_stall),
         ):
             if value < 1:
                 raise InvalidInput(flag, value, "must be at least 1")
@@ -316,6 +323,7 @@ def plan_main(argv=None) -> int:
             remove_touching=args.remove_touching,
             lift_off_check=args.lift_off_check,
             skip_failed_removes=args.skip_failed_removes,
+            ik_stall_iterations=args.ik_stall,
         )
         with console.status(f"planning {args.scene} with {args.robot} (tau x {ts})..."):
             result = plan(scene, robot, config=cfg)
