@@ -111,6 +111,27 @@ class BrlvFloor:
     wrenches: np.ndarray
 
 
+def _floor_rows(contacts: Sequence[ContactState], n: int):
+    """Eq. 3 of every contact and ``+-F_j / F_max_j - t <= 0`` over ``n`` variables (the
+    stacked contact-frame wrenches first, ``t`` at index ``6 k + 2``)."""
+    k = len(contacts)
+    rows, rhs = [], []
+    for i, c in enumerate(contacts):
+        C, d = c.limits.inequalities()
+        block = np.zeros((len(d), n))
+        block[:, 6 * i : 6 * i + 6] = C
+        rows.append(block)
+        rhs.append(d)
+        bound = np.zeros((12, n))
+        inv = 1.0 / c.limits.f_max()
+        bound[:6, 6 * i : 6 * i + 6] = np.diag(inv)
+        bound[6:, 6 * i : 6 * i + 6] = -np.diag(inv)
+        bound[:, 6 * k + 2] = -1.0
+        rows.append(bound)
+        rhs.append(np.zeros(12))
+    return np.vstack(rows), np.concatenate(rhs)
+
+
 def brlv_floor(
     contacts: Sequence[ContactState], mass: float, com_xy: Sequence[float] | None = None
 ) -> BrlvFloor | None:
@@ -130,21 +151,7 @@ def brlv_floor(
     if k == 0:
         return None
     n = 6 * k + 3  # wrenches, the CoM's x and y, t
-    rows, rhs = [], []
-    for i, c in enumerate(contacts):
-        C, d = c.limits.inequalities()
-        block = np.zeros((len(d), n))
-        block[:, 6 * i : 6 * i + 6] = C
-        rows.append(block)
-        rhs.append(d)
-        # +-F_j / F_max_j - t <= 0
-        bound = np.zeros((12, n))
-        inv = 1.0 / c.limits.f_max()
-        bound[:6, 6 * i : 6 * i + 6] = np.diag(inv)
-        bound[6:, 6 * i : 6 * i + 6] = -np.diag(inv)
-        bound[:, -1] = -1.0
-        rows.append(bound)
-        rhs.append(np.zeros(12))
+    A_ub, b_ub = _floor_rows(contacts, n)
     A_eq, b_eq = _equilibrium(contacts, mass * GRAVITY, n)
     bounds = [(None, None)] * (6 * k + 2) + [(0.0, None)]
     if com_xy is not None:
@@ -152,15 +159,7 @@ def brlv_floor(
         bounds[6 * k], bounds[6 * k + 1] = (x, x), (y, y)
     cost = np.zeros(n)
     cost[-1] = 1.0
-    r = linprog(
-        cost,
-        A_ub=np.vstack(rows),
-        b_ub=np.concatenate(rhs),
-        A_eq=A_eq,
-        b_eq=b_eq,
-        bounds=bounds,
-        method="highs",
-    )
+    r = linprog(cost, A_ub=A_ub, b_ub=b_ub, A_eq=A_eq, b_eq=b_eq, bounds=bounds, method="highs")
     if r.status != 0:
         return None
     w = r.x[: 6 * k].reshape(k, 6).copy()
