@@ -160,12 +160,6 @@ class ExecutorConfig:
             motion (its landing). Without it, on the G1-sized step ladder at 0.4 x, the right
             foot's swing onto step 2 (6.1 s) landed 21 mm from its foothold, the executor's
             landing limit being 20 mm.
-        release_servo: the same correction, over the whole motion, for a foot released
-            during it (a remove: loaded, unloaded on its contact, then lifted), so that its
-            leg's joint targets agree with where the foot stands from the measured base.
-            Without it, on the step ladder (1.0 x, ladder at 0.35 m) the left foot leaving
-            the floor was dragged 40 mm over the floor in the last 0.3 s of its unloading
-            (50-150 N left; its planned pose moved 4 mm).
         early_lift_load: a foot off its contact by more than ``slip_limit`` (along the
             normal) while its planned wrench bound ``u`` (``Trajectory.wrench_bounds``, the
             share of ``F_max`` it may carry) is above this has lifted off early: the run fails.
@@ -208,7 +202,6 @@ class ExecutorConfig:
     hand_servo: bool = True
     hand_servo_damping: float = 1e-4
     foot_servo: bool = True
-    release_servo: bool = True
     early_lift_load: float = 0.1
     sole_boxes: bool = True
     average_limit: bool = True
@@ -688,16 +681,7 @@ class Executor:
             if (closing and cfg.hand_servo) or (swing_foot and cfg.foot_servo)
             else None
         )
-        released = [
-            ct.limb
-            for ct, t_free in zip(contacts, free_from, strict=True)
-            if np.isfinite(t_free) and robot.limb(ct.limb).kind == "foot"
-        ]
-        release_servo = (
-            _SwingServo(robot, traj, cfg, released[0])
-            if cfg.release_servo and len(released) == 1 and balance is not None
-            else None
-        )
+
         for step in range(-n_settle, n_motion + n_after + 1):
             t = step * dt
             tc = min(max(t, 0.0), traj.duration)
@@ -716,8 +700,6 @@ class Executor:
                 qa, dqa = q[self._qidx], v[6:]
             if servo is not None and balance is not None and not landed:
                 qa_ref = qa_ref + servo.correction(q, i0 if a < 0.5 else i0 + 1)
-            if release_servo is not None and 0.0 <= t <= traj.duration:
-                qa_ref = qa_ref + release_servo.correction(q, i0 if a < 0.5 else i0 + 1)
             tau = ff + kp * (qa_ref - qa) + kd * (dqa_ref - dqa)
             if balance is not None:
                 tau += balance.torques(q, v, i0 if a < 0.5 else i0 + 1)
@@ -914,7 +896,7 @@ class AverageLimiter:
 
 class _SwingServo:
     """Joint-target corrections that keep a limb on its planned world pose, through the limb's
-    own joints (``ExecutorConfig.hand_servo``, ``foot_servo``, ``release_servo``)."""
+    own joints (``ExecutorConfig.hand_servo``, ``foot_servo``)."""
 
     def __init__(self, robot: Robot, traj: Trajectory, cfg: ExecutorConfig, limb: str):
         m = robot.model
