@@ -45,6 +45,19 @@ def _equilibrium(contacts: Sequence[ContactState], weight: float, n: int):
     return A_eq, np.array([0.0, 0.0, weight, 0.0, 0.0, 0.0])
 
 
+def _eq3_rows(contacts: Sequence[ContactState], n: int) -> tuple[list, list]:
+    """Eq. 3 of every contact as lists of row blocks ``C`` (over ``n`` variables, the stacked
+    contact-frame wrenches first) and right-hand sides ``d`` [N, N m]."""
+    rows, rhs = [], []
+    for i, c in enumerate(contacts):
+        C, d = c.limits.inequalities()
+        block = np.zeros((len(d), n))
+        block[:, 6 * i : 6 * i + 6] = C
+        rows.append(block)
+        rhs.append(d)
+    return rows, rhs
+
+
 def com_window(
     contacts: Sequence[ContactState], mass: float, axis: int = 0
 ) -> tuple[float, float] | None:
@@ -65,14 +78,8 @@ def com_window(
         return None
     n = 6 * k + 2  # wrenches (contact frames), then the CoM's x and y
     weight = mass * GRAVITY
-    rows, rhs, bounds = [], [], []
-    for i, c in enumerate(contacts):
-        C, d = c.limits.inequalities()
-        block = np.zeros((len(d), n))
-        block[:, 6 * i : 6 * i + 6] = C
-        rows.append(block)
-        rhs.append(d)
-        bounds += [(-v, v) for v in c.limits.f_max()]
+    rows, rhs = _eq3_rows(contacts, n)
+    bounds = [(-v, v) for c in contacts for v in c.limits.f_max()]
     bounds += [(None, None), (None, None)]
     A_eq, b_eq = _equilibrium(contacts, weight, n)
     out = []
@@ -115,13 +122,8 @@ def _floor_rows(contacts: Sequence[ContactState], n: int):
     """Eq. 3 of every contact and ``+-F_j / F_max_j - t <= 0`` over ``n`` variables (the
     stacked contact-frame wrenches first, ``t`` at index ``6 k + 2``)."""
     k = len(contacts)
-    rows, rhs = [], []
+    rows, rhs = _eq3_rows(contacts, n)
     for i, c in enumerate(contacts):
-        C, d = c.limits.inequalities()
-        block = np.zeros((len(d), n))
-        block[:, 6 * i : 6 * i + 6] = C
-        rows.append(block)
-        rhs.append(d)
         bound = np.zeros((12, n))
         inv = 1.0 / c.limits.f_max()
         bound[:6, 6 * i : 6 * i + 6] = np.diag(inv)

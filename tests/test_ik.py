@@ -87,8 +87,9 @@ def test_joint_limits_and_locked_joints_respected(name):
     assert not q.flags.writeable
 
 
-def test_box_across_the_arm_is_not_penetrated():
-    """A box across the arm's straight-path solution is not penetrated by the new solution."""
+def _arm_reach():
+    """Talos on both feet reaching 0.35 m forward and up with the right hand, no obstacle:
+    ``(robot, contacts, com, solution)``."""
     robot = load_robot("talos")
     hand = _frame(robot, robot.q_reference, "right_hand")
     goal = hand.translation + np.array([0.35, 0.05, 0.35])
@@ -98,7 +99,12 @@ def test_box_across_the_arm_is_not_penetrated():
         ContactState("right_hand", goal, hand.rotation),
     ]
     com = _com(robot, robot.q_reference)
-    free = solve_ik(robot, contacts, com, robot.q_reference)
+    return robot, contacts, com, solve_ik(robot, contacts, com, robot.q_reference)
+
+
+def test_box_across_the_arm_is_not_penetrated():
+    """A box across the arm's straight-path solution is not penetrated by the new solution."""
+    robot, contacts, com, free = _arm_reach()
     assert free.converged, free.message
     # a box on the forearm of the unobstructed solution, between the shoulder and the target
     m = robot.model
@@ -122,16 +128,7 @@ def test_pushing_out_of_a_penetration_is_progress_for_the_stall_test():
     and the progress measure counts the clearance deficit (in clearance_tol units) of an
     iterate with the contacts met; with the contact error alone, the start's error is the
     best and the IK stalls after 8 iterations."""
-    robot = load_robot("talos")
-    hand = _frame(robot, robot.q_reference, "right_hand")
-    goal = hand.translation + np.array([0.35, 0.05, 0.35])
-    contacts = [
-        _target(robot, "left_foot"),
-        _target(robot, "right_foot"),
-        ContactState("right_hand", goal, hand.rotation),
-    ]
-    com = _com(robot, robot.q_reference)
-    free = solve_ik(robot, contacts, com, robot.q_reference)
+    robot, contacts, com, free = _arm_reach()
     m = robot.model
     d = m.createData()
     pin.forwardKinematics(m, d, free.q)
