@@ -1059,8 +1059,10 @@ class Trajectory:
 FOOT_FRICTION_CONE = "octagon"
 #: Share of the feet's ``mu_xy`` a timed motion may use (:func:`time_trajectory`). With the
 #: whole of it, the same foot was still planned at ``|f_t| / f_z`` = 0.30 = mu in its last
-#: 0.3 s of unloading (56 N left), and slipped 42 mm there (the other contacts tracked their
-#: planned wrenches within 5%).
+#: 0.3 s of unloading (56 N left). A right-hand swing of that plan slipped the left foot
+#: 24 mm with the whole octagon and 4 mm at 0.8 (the unloading foot still slides 24 mm, from
+#: forces the plan does not ask for); the 0.6 x plan's hand swing 13 loses its window at 0.8
+#: (3 s average 1.03).
 FOOT_FRICTION_SCALE = 0.8
 
 

@@ -164,8 +164,8 @@ class ExecutorConfig:
             normal) while its planned wrench bound ``u`` (``Trajectory.wrench_bounds``, the
             share of ``F_max`` it may carry) is above this has lifted off early: the run fails.
             Below it the foot is being released (measured: the left foot leaving the floor at
-            1.0 x, ladder at 0.35 m, peeled off over its last 40 N, ``u`` < 0.05, its sole
-            centre 28 mm up; the slip counted then, in 3-D, failed the segment).
+            1.0 x, ladder at 0.35 m, came off over its last 40 N, ``u`` < 0.05, its sole
+            centre 12 mm up while it slid 25 mm; the slip counted in 3-D included the rise).
         sole_boxes: feet whose URDF collision is only corner spheres (G1) get the box those
             spheres span (:func:`planner.pybullet_world.sole_box_urdf`); Talos's mesh feet are
             unchanged. Without it a G1 foot on a step-ladder tread, heel overhanging, stood
@@ -297,8 +297,9 @@ class ExecutionReport:
             "contact_limbs": list(self.contact_limbs),
         }
         if series:
-            names = ("times", "tau", "wrenches", "slip", "separation", "base_position")
-            for name in (*names, "base_tilt"):
+            for name in (
+                "times", "tau", "wrenches", "slip", "separation", "base_position", "base_tilt",
+            ):  # fmt: skip
                 d[name] = np.nan_to_num(getattr(self, name)).tolist()
             d["brlv_max"] = np.nan_to_num(self.brlv_max).tolist()
         return d
@@ -654,7 +655,6 @@ class Executor:
         keys = ("t", "tau", "w", "slip", "sep", "base", "tilt", "brlv")
         rec: dict[str, list] = {k: [] for k in keys}
         bounds = None if traj.wrench_bounds is None else np.asarray(traj.wrench_bounds)
-        n_u = len(traj.times)
         early: list[str] = []  # feet off their contact while still planned to carry load
         frames = []
         camera = cfg.camera
@@ -677,17 +677,17 @@ class Executor:
         closing = traj.swing_target is not None and robot.limb(traj.swing_limb).kind == "hand"
         swing_foot = traj.swing_target is not None and not closing
         servo = (
-            _SwingServo(robot, traj, cfg, traj.swing_limb)
+            _SwingServo(robot, traj, cfg)
             if (closing and cfg.hand_servo) or (swing_foot and cfg.foot_servo)
             else None
         )
-
         for step in range(-n_settle, n_motion + n_after + 1):
             t = step * dt
             tc = min(max(t, 0.0), traj.duration)
             x = tc / traj.dt
             i0 = min(int(np.floor(x)), len(traj.times) - 2)
             a = x - i0
+            near = i0 if a < 0.5 else i0 + 1  # the nearest trajectory sample
             qa_ref = (1 - a) * qa_ref_all[i0] + a * qa_ref_all[i0 + 1]
             dqa_ref = (1 - a) * dqa_ref_all[i0] + a * dqa_ref_all[i0 + 1]
             ff = (1 - a) * tau_ff[i0] + a * tau_ff[i0 + 1]
@@ -699,10 +699,10 @@ class Executor:
                 q, v = self._state(velocity=True)
                 qa, dqa = q[self._qidx], v[6:]
             if servo is not None and balance is not None and not landed:
-                qa_ref = qa_ref + servo.correction(q, i0 if a < 0.5 else i0 + 1)
+                qa_ref = qa_ref + servo.correction(q, near)
             tau = ff + kp * (qa_ref - qa) + kd * (dqa_ref - dqa)
             if balance is not None:
-                tau += balance.torques(q, v, i0 if a < 0.5 else i0 + 1)
+                tau += balance.torques(q, v, near)
             tau = np.clip(tau, -tau_max, tau_max)
             tau = sustained.apply(tau, tau_max if cfg.average_limit else None)
             p.setJointMotorControlArray(
@@ -724,7 +724,7 @@ class Executor:
                     closing = False
             pos, R = self.world.link_pose(base_link)
             q_base_ref = (1 - a) * data_q[i0, :3] + a * data_q[i0 + 1, :3]
-            R_base_ref = pin.Quaternion(data_q[i0 if a < 0.5 else i0 + 1, 3:7]).matrix()
+            R_base_ref = pin.Quaternion(data_q[near, 3:7]).matrix()
             tilt = _quat_angle(R, R_base_ref)
             slip, sep, wr = [], [], []
             for kc, (ct, t_free) in enumerate(zip(contacts, free_from, strict=True)):
@@ -745,7 +745,7 @@ class Executor:
                     gap = float(off @ ct.normal)
                     slip.append(float(np.linalg.norm(off - gap * ct.normal)))
                     sep.append(gap)
-                    u = 1.0 if bounds is None else float(bounds[min(i0 + round(a), n_u - 1), kc])
+                    u = 1.0 if bounds is None else float(bounds[near, kc])
                     if gap > slip_limit and u > cfg.early_lift_load and ct.limb not in early:
                         early.append(ct.limb)
                 wr.append(self._hand_wrench(ct) if hand else self._foot_wrench(ct))
@@ -895,12 +895,12 @@ class AverageLimiter:
 
 
 class _SwingServo:
-    """Joint-target corrections that keep a limb on its planned world pose, through the limb's
-    own joints (``ExecutorConfig.hand_servo``, ``foot_servo``)."""
+    """Joint-target corrections that keep a swinging limb on its planned world pose, through
+    the limb's own joints (``ExecutorConfig.hand_servo``, ``foot_servo``)."""
 
-    def __init__(self, robot: Robot, traj: Trajectory, cfg: ExecutorConfig, limb: str):
+    def __init__(self, robot: Robot, traj: Trajectory, cfg: ExecutorConfig):
         m = robot.model
-        lb = robot.limb(limb)
+        lb = robot.limb(traj.swing_limb)
         self.model, self.data = m, m.createData()
         self.fid = lb.frame_id
         own = [m.getJointId(j) for j in lb.own_joints]

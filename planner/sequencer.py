@@ -96,11 +96,13 @@ class SequencerConfig:
             improvement (:func:`planner.ik.solve_ik` ``stall_iterations``). 20 before the
             IK's progress measure counted the clearance deficit of an iterate on its
             targets (the IK's default 8 had stopped a two-hand reach from the floor that
-            converges in 20 iterations); with it, measured: 10 plans the step ladder at
-            0.6 x, the car entry at 1.0 x and the G1 step ladder as 20 does (same states)
-            and the G1 vertical ladder (70 states, 13 backtracks instead of 18), at 0.79 x
-            the step ladder's plan time; 8 leaves the G1 vertical ladder without a plan
-            (budget of 300 states spent).
+            converges in 20 iterations); with it, measured: 10 reaches the goal on the step
+            ladder at 0.6 x (22 states, 49 generated instead of 52), the car entry at 1.0 x
+            (the same plan), the G1 step ladder (31 states, 113 generated instead of 111) and
+            the G1 vertical ladder (70 states, 13 backtracks instead of 18), at 0.79 x the
+            step ladder's plan time; 8 leaves the G1 vertical ladder without a plan (budget
+            of 300 states spent). The lift-off-checked step ladder at 1.0 x with the ladder
+            at 0.35 m spends its 1000 states with 10 (28 key poses with 20).
         goal_height: overrides ``scene.goal["height"]`` [m] when set.
         start_stance: name of the scene stance to start from.
         reach_steps: the reach IK's homotopy seed moves the limb to the candidate through
