@@ -294,6 +294,11 @@ def plan_main(argv=None) -> int:
         help="after a failed remove try the next limbs before backtracking (SequencerConfig)",
     )
     ap.add_argument(
+        "--connect-check",
+        action="store_true",
+        help="accept a transition only if the connector times it (SequencerConfig.connect_check)",
+    )
+    ap.add_argument(
         "--ik-stall",
         type=int,
         default=SequencerConfig.ik_stall_iterations,
@@ -323,6 +328,7 @@ def plan_main(argv=None) -> int:
             remove_touching=args.remove_touching,
             lift_off_check=args.lift_off_check,
             skip_failed_removes=args.skip_failed_removes,
+            connect_check=args.connect_check,
             ik_stall_iterations=args.ik_stall,
         )
         with console.status(f"planning {args.scene} with {args.robot} (tau x {ts})..."):
@@ -344,6 +350,13 @@ def plan_main(argv=None) -> int:
         ("planning time (s)", f"{st.time_s:.2f}"),
         ("time per state (s)", f"{st.time_s / max(st.states_generated, 1):.3f}"),
     ]
+    if st.connect_checks:
+        rows.append(
+            (
+                "transitions timed / without a window",
+                f"{st.connect_checks} / {st.connect_rejections}",
+            )
+        )
     for k, v in rows:
         table.add_row(k, v)
     console.print(table)

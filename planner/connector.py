@@ -1474,6 +1474,19 @@ def timing_window(
     return TimingResult(t_min, t_max, ps, hold, below, above, time.perf_counter() - t0)
 
 
+def segment_timing(robot: Robot, path: MotionPath) -> tuple[TimingResult, bool]:
+    """The duration window a transition is executed in, and whether it needs the
+    ``sustained`` wrench distribution (:func:`time_trajectory`): :func:`timing_window` with
+    the default distribution first, then, if it finds no window, with the wrenches kept
+    within tau_max. Used by :func:`planner.playback.execute_segment` and by the sequencer's
+    ``connect_check``, so that both accept the same transitions."""
+    timing = timing_window(robot, path)
+    if timing.feasible:
+        return timing, False
+    alt = timing_window(robot, path, sustained=True)
+    return (alt, True) if alt.feasible else (timing, False)
+
+
 # -- Fig. 12 ----------------------------------------------------------------------------------
 def plot_knee_torques(
     robot: Robot,

@@ -2,7 +2,7 @@
 
 For each pair of consecutive key poses ``(a, b)`` of a plan: the collision-free whole-body
 path (:func:`planner.connector.connect`), its feasible duration window under the
-instantaneous and 3 s average torque limits (:func:`planner.connector.timing_window`), and
+instantaneous and 3 s average torque limits (:func:`planner.connector.segment_timing`), and
 its execution in PyBullet (:class:`planner.executor.Executor`) at the window's middle (or at
 ``fallback_duration`` [s] when no window exists, so that PyBullet shows what happens). Each
 segment starts from its planned first configuration (the executor resets the robot, its
@@ -40,8 +40,8 @@ from planner.connector import (
     MotionPath,
     TimingResult,
     connect,
+    segment_timing,
     time_trajectory,
-    timing_window,
 )
 from planner.exceptions import PlannerError
 from planner.executor import ExecutionReport, Executor
@@ -126,12 +126,7 @@ def execute_segment(
     except PlannerError as e:
         msg = f"connect: {e}"
         return SegmentResult(a.phase, b.phase, b.target_limb, None, 0.0, False, msg, planned)
-    timing = timing_window(robot, path)
-    sustained = False
-    if not timing.feasible:  # wrenches within tau_max first (connector._motion_wrenches)
-        alt = timing_window(robot, path, sustained=True)
-        if alt.feasible:
-            timing, sustained = alt, True
+    timing, sustained = segment_timing(robot, path)
     window = (float(timing.t_min), float(timing.t_max)) if timing.feasible else None
     duration = 0.5 * (window[0] + window[1]) if window else float(fallback_duration)
     if sustained:  # its joints sit at tau_max all along: as short as the window allows

@@ -50,7 +50,7 @@ import numpy as np
 import pinocchio as pin
 
 from planner.brlv import compute_brlv
-from planner.connector import LIFT_OFF_FRACTIONS, lift_off
+from planner.connector import LIFT_OFF_FRACTIONS, connect, lift_off, segment_timing
 from planner.contact import ContactState, contact_from_candidate
 from planner.exceptions import InfeasibleStance, InvalidInput, PlannerError
 from planner.ik import solve_ik
@@ -158,6 +158,14 @@ class SequencerConfig:
             hand's remove has no wrench distribution within the contact limits (one hand pulls
             at most its F_max along its normal), the left hand's is feasible; with the
             option the left hand moves up (rung 9) instead of the search backtracking.
+        connect_check: every transition is accepted only if the key-pose connector times it:
+            :func:`~planner.connector.connect` builds its path and
+            :func:`~planner.connector.segment_timing` finds a duration window within the
+            instantaneous and 3 s average torque limits and the contact limits (what
+            ``brlv-plan --execute`` executes). A remove without one fails (backtrack), a
+            reach without one is a failed candidate, a suspend without one is replaced by
+            the reach state itself (no motion). Off by default: it costs one connection and
+            timing per transition (0.4-1 s each on the step ladder).
     """
 
     optimizer: OptimizerConfig = field(default_factory=lambda: OptimizerConfig(max_iterations=20))
@@ -182,6 +190,7 @@ class SequencerConfig:
     remove_touching: bool = False
     lift_off_check: bool = False
     skip_failed_removes: bool = False
+    connect_check: bool = False
 
 
 def sequencer_config_from_dict(data: dict) -> SequencerConfig:
@@ -248,6 +257,8 @@ class PlanStats:
         ik_calls: IK calls made by reach attempts (Algorithm 1's own IK calls excluded).
         time_s: wall time [s].
         transitions: the plan's transitions, in order.
+        connect_checks, connect_rejections: transitions connected and timed by
+            ``SequencerConfig.connect_check``, and those without a duration window.
     """
 
     states: int
@@ -257,6 +268,8 @@ class PlanStats:
     ik_calls: int
     time_s: float
     transitions: tuple[TransitionRecord, ...]
+    connect_checks: int = 0
+    connect_rejections: int = 0
 
     def to_dict(self) -> dict:
         """Plain data for the plan file's ``stats`` (transition records summarised)."""
@@ -267,6 +280,14 @@ class PlanStats:
             "optimizer_calls": self.optimizer_calls,
             "ik_calls": self.ik_calls,
             "plan_time_s": self.time_s,
+            **(
+                {
+                    "connect_checks": self.connect_checks,
+                    "connect_rejections": self.connect_rejections,
+                }
+                if self.connect_checks
+                else {}
+            ),
             "transitions": [
                 {
                     "limb": t.limb,
@@ -351,6 +372,7 @@ class _Sequencer:
         self.d = np.asarray(scene.target_direction, float)
         self.t0 = time.perf_counter()
         self.generated = self.backtracks = self.optimizer_calls = self.ik_calls = 0
+        self.connect_checks = self.connect_rejections = 0  # SequencerConfig.connect_check
         self.data = robot.model.createData()
         self.com0: np.ndarray | None = None
         self.last_failure: RobotState | None = None
@@ -440,7 +462,7 @@ class _Sequencer:
         q = current.q if q is None else q
         state = self.optimize(supports, q, current.com, "remove", limb)
         if state is None or not self.cfg.lift_off_check or self.lifts_off(current, state):
-            return state, True
+            return self._timed(current, state), True
         lo = self.last_lift_off
         touching = self.optimize(supports, current.q, current.com, "remove", limb, (c,))
         if touching is None:
@@ -450,7 +472,27 @@ class _Sequencer:
                 f" ({lo.joint or 'no equilibrium'}) on the way to the lifted remove's CoM; "
                 f"touching remove: {self.last_reason})"
             )
-        return touching, True
+        return self._timed(current, touching), True
+
+    def _timed(self, a: RobotState, b: RobotState | None) -> RobotState | None:
+        """``b`` if the transition ``a -> b`` has a duration window (``connect_check``; always
+        when off), else ``None`` with ``last_reason`` set."""
+        if b is None or not self.cfg.connect_check:
+            return b
+        self.connect_checks += 1
+        try:
+            path = connect(self.robot, a, b, self.bodies)
+        except PlannerError as e:
+            ok, why = False, f"connect: {e}"
+        else:
+            timing, _ = segment_timing(self.robot, path)
+            ok = timing.feasible
+            why = f"no duration window for the {b.phase} ({timing.limit_above or 'contact'})"
+        if ok:
+            return b
+        self.connect_rejections += 1
+        self.last_failure, self.last_reason = None, why
+        return None
 
     def lifts_off(self, current: RobotState, remove: RobotState) -> bool:
         """Has the limb released from ``current`` to ``remove`` a static lift-off posture on
@@ -618,7 +660,7 @@ class _Sequencer:
             if best is None or merit(state.brlv, oc.violation_penalty) < best[0]:
                 best = (merit(state.brlv, oc.violation_penalty), state)
             if state.feasible:
-                return state
+                return self._timed(remove, state)
             com = state.com
             step = com_step(self.robot, sol, com, oc.gamma, oc.com_gain)
             n = float(np.linalg.norm(step))
@@ -642,7 +684,7 @@ class _Sequencer:
         return None
 
     def suspend(self, reach: RobotState, limb: str) -> RobotState:
-        s = self.optimize(reach.contacts, reach.q, reach.com, "suspend", limb)
+        s = self._timed(reach, self.optimize(reach.contacts, reach.q, reach.com, "suspend", limb))
         return s if s is not None else _relabel(reach, "suspend", limb)
 
     # -- selection -------------------------------------------------------------------------
@@ -1156,6 +1198,8 @@ def _result(seq: _Sequencer, initial, frames, success: bool, reason: str) -> Pla
         ik_calls=seq.ik_calls,
         time_s=seq.elapsed(),
         transitions=records,
+        connect_checks=seq.connect_checks,
+        connect_rejections=seq.connect_rejections,
     )
     oc = cfg.optimizer
     planner_params = {

@@ -110,8 +110,8 @@ def test_plan_command_bad_input(tmp_path):
 
 def test_plan_command_budgets_and_lift_off_check(tmp_path, capsys, monkeypatch):
     """--max-states bounds the search (the budget is named in the summary); a budget below 1
-    exits 2 naming the flag; --lift-off-check, --skip-failed-removes and --ik-stall reach the
-    sequencer's config."""
+    exits 2 naming the flag; --lift-off-check, --skip-failed-removes, --ik-stall and
+    --connect-check reach the sequencer's config."""
     import planner.sequencer
     from planner.cli import plan_main
     from planner.exceptions import PlannerError
@@ -135,9 +135,11 @@ def test_plan_command_budgets_and_lift_off_check(tmp_path, capsys, monkeypatch):
     assert plan_main([*base, "--lift-off-check", "--out", str(tmp_path)]) == 2
     assert plan_main([*base, "--skip-failed-removes", "--out", str(tmp_path)]) == 2
     assert plan_main([*base, "--ik-stall", "20", "--out", str(tmp_path)]) == 2
-    assert [c.lift_off_check for c in seen] == [False, True, False, False]
-    assert [c.skip_failed_removes for c in seen] == [False, False, True, False]
-    assert [c.ik_stall_iterations for c in seen] == [10, 10, 10, 20]
+    assert plan_main([*base, "--connect-check", "--out", str(tmp_path)]) == 2
+    assert [c.lift_off_check for c in seen] == [False, True, False, False, False]
+    assert [c.skip_failed_removes for c in seen] == [False, False, True, False, False]
+    assert [c.ik_stall_iterations for c in seen] == [10, 10, 10, 20, 10]
+    assert [c.connect_check for c in seen] == [False] * 4 + [True]
     assert plan_main([*base, "--ik-stall", "0", "--out", str(tmp_path)]) == 2
     assert "--ik-stall" in capsys.readouterr().err
 
