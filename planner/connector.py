@@ -132,6 +132,7 @@ the feasible window ``[T_min, T_max]``.
 
 from __future__ import annotations
 
+import itertools
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
@@ -491,6 +492,17 @@ class MotionPath:
     @property
     def swing_limb(self) -> str | None:
         return None if self.swing is None else self.swing.limb
+
+    def largest_joint_step(self) -> tuple[float, str]:
+        """The largest change [rad] of an actuated joint between two consecutive IK samples,
+        and that joint's name. A path whose samples jump between IK branches is not followed
+        by the spline between them (measured: 0.61-0.86 rad on four of the five failing
+        segments of the lift-off-checked step-ladder plan, 0.76 rad on the car entry's only
+        failing one, at most 0.24 rad on the car entry's 32 executed ones)."""
+        m, qs = self._model, self.q_samples
+        steps = np.array([np.abs(pin.difference(m, a, b)[6:]) for a, b in itertools.pairwise(qs)])
+        j = int(np.argmax(steps.max(axis=0)))
+        return float(steps[:, j].max()), str(m.names[j + 2])  # 1-DoF joints after the base
 
     def q(self, sigma: float) -> np.ndarray:
         """Configuration (nq,) at path parameter ``sigma`` in [0, 1]."""

@@ -164,8 +164,12 @@ class SequencerConfig:
             instantaneous and 3 s average torque limits and the contact limits (what
             ``brlv-plan --execute`` executes). A remove without one fails (backtrack), a
             reach without one is a failed candidate, a suspend without one is replaced by
-            the reach state itself (no motion). Off by default: it costs one connection and
-            timing per transition (0.4-1 s each on the step ladder).
+            the reach state itself (no motion). The path must also not jump: no actuated
+            joint may change by more than ``connect_max_joint_step`` [rad] between two of
+            its IK samples (:meth:`~planner.connector.MotionPath.largest_joint_step`). Off by
+            default: it costs one connection and timing per transition (0.4-1 s each on the
+            step ladder).
+        connect_max_joint_step: see ``connect_check`` [rad].
     """
 
     optimizer: OptimizerConfig = field(default_factory=lambda: OptimizerConfig(max_iterations=20))
@@ -191,6 +195,7 @@ class SequencerConfig:
     lift_off_check: bool = False
     skip_failed_removes: bool = False
     connect_check: bool = False
+    connect_max_joint_step: float = 0.3
 
 
 def sequencer_config_from_dict(data: dict) -> SequencerConfig:
@@ -485,9 +490,14 @@ class _Sequencer:
         except PlannerError as e:
             ok, why = False, f"connect: {e}"
         else:
+            jump, joint = path.largest_joint_step()
             timing, _ = segment_timing(self.robot, path)
-            ok = timing.feasible
-            why = f"no duration window for the {b.phase} ({timing.limit_above or 'contact'})"
+            ok = timing.feasible and jump <= self.cfg.connect_max_joint_step
+            why = (
+                f"no duration window for the {b.phase} ({timing.limit_above or 'contact'})"
+                if not timing.feasible
+                else f"the {b.phase}'s path jumps {jump:.2f} rad ({joint}) between IK samples"
+            )
         if ok:
             return b
         self.connect_rejections += 1

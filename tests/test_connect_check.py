@@ -12,6 +12,14 @@ from planner.connector import connect, segment_timing
 from planner.sequencer import SequencerConfig, _Sequencer, default_selector
 
 
+def _foot_removes(states):
+    return [
+        (a, b)
+        for a, b in itertools.pairwise(states)
+        if b.phase == "remove" and b.target_limb.endswith("foot") and a.contact(b.target_limb)
+    ]
+
+
 def _sequencer(scene, robot, check: bool) -> _Sequencer:
     cfg = SequencerConfig(connect_check=check)
     return _Sequencer(scene, robot, default_selector(scene, cfg), cfg)
@@ -24,11 +32,7 @@ def test_transitions_without_a_duration_window_are_refused():
     sequencer's remove of the first kind fails, naming the missing window, and the second
     kind is accepted unchanged; without it both are returned as planned."""
     scene, robot, states = step_ladder_06_plan()
-    removes = [
-        (a, b)
-        for a, b in itertools.pairwise(states)
-        if b.phase == "remove" and b.target_limb.endswith("foot") and a.contact(b.target_limb)
-    ]
+    removes = _foot_removes(states)
     timed = [segment_timing(robot, connect(robot, a, b, scene.bodies))[0] for a, b in removes]
     windows = [t.feasible for t in timed]
     assert any(windows) and not all(windows), windows
@@ -46,3 +50,27 @@ def test_transitions_without_a_duration_window_are_refused():
     assert off.connect_checks == 0
     assert on.connect_checks == len(removes)
     assert on.connect_rejections == windows.count(False)
+
+
+def test_transitions_whose_path_jumps_are_refused():
+    """A remove with a duration window is refused when its path's largest joint step between
+    IK samples (:meth:`MotionPath.largest_joint_step`, recomputed here) exceeds
+    ``connect_max_joint_step``, and accepted under a limit above that step."""
+    scene, robot, states = step_ladder_06_plan()
+    for a, b in _foot_removes(states):  # the first with a window
+        path = connect(robot, a, b, scene.bodies)
+        if segment_timing(robot, path)[0].feasible:
+            break
+    else:
+        raise AssertionError("no foot remove with a duration window")
+    step, joint = path.largest_joint_step()
+    qs = path.q_samples
+    dq = np.abs(np.diff(qs[:, 7:], axis=0))  # revolute joints: plain differences
+    assert step == np.max(dq) > 0 and joint in robot.joint_names
+    for limit, accepted in ((0.5 * step, False), (2.0 * step, True)):
+        cfg = SequencerConfig(connect_check=True, connect_max_joint_step=limit)
+        seq = _Sequencer(scene, robot, default_selector(scene, cfg), cfg)
+        got, _ = seq.remove(a, b.target_limb)
+        assert (got is not None) == accepted, seq.last_reason
+        if not accepted:
+            assert f"jumps {step:.2f} rad ({joint})" in seq.last_reason
