@@ -168,8 +168,18 @@ class SequencerConfig:
             joint may change by more than ``connect_max_joint_step`` [rad] between two of
             its IK samples (:meth:`~planner.connector.MotionPath.largest_joint_step`). Off by
             default: it costs one connection and timing per transition (0.4-1 s each on the
-            step ladder).
-        connect_max_joint_step: see ``connect_check`` [rad].
+            step ladder). Measured on the car entry at 1.0 x: without the check 37 states of
+            which 33 of 36 segments execute (three have no window); with it 37 states (95
+            generated, 11 backtracks, 12 of 73 transitions refused, 76 s) and all 36 execute
+            in PyBullet. The 2-step step ladder has no plan with it (measured with the
+            window test alone; the joint-step test only refuses more): at 0.6 x the search
+            is exhausted at the left foot's remove from the floor (no window), at 1.0 x at
+            its reach (max |BRLV| 1.075); with the ladder at 0.35 m, 1.0 x, with or without
+            ``lift_off_check``, after 96 / 204 backtracks.
+        connect_max_joint_step: see ``connect_check`` [rad]. Car entry at 1.0 x: with the
+            joint-step test off, a 34-state plan whose one failing segment (a hand swing,
+            a fall) jumped 0.76 rad; at 0.3 rad a 34-state plan (466 generated, 98
+            backtracks) with one failing segment (a foot swing, a fall); at 0.5, 36 of 36.
     """
 
     optimizer: OptimizerConfig = field(default_factory=lambda: OptimizerConfig(max_iterations=20))
@@ -195,7 +205,7 @@ class SequencerConfig:
     lift_off_check: bool = False
     skip_failed_removes: bool = False
     connect_check: bool = False
-    connect_max_joint_step: float = 0.3
+    connect_max_joint_step: float = 0.5
 
 
 def sequencer_config_from_dict(data: dict) -> SequencerConfig:

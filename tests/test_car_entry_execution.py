@@ -1,0 +1,72 @@
+"""Talos gets into the car in PyBullet: the connect-checked car-entry plan executes to the end.
+
+Slow (the plan ~80 s, its execution ~6 min on one core): run with ``BRLV_SLOW=1`` (``make
+test-slow``). With ``SequencerConfig.connect_check`` every transition of the plan has a
+duration window and a path without jumps between IK samples; without it, 3 of the 36 segments
+of the car entry's plan at 1.0 x have no window and are not executed.
+"""
+
+from __future__ import annotations
+
+import itertools
+import os
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+from planner.connector import connect, segment_timing
+from planner.executor import Executor
+from planner.playback import execute_states
+from planner.robot import load_robot
+from planner.sequencer import SequencerConfig, plan
+from planner.verify import check_state
+from scenes import make_scene
+
+pytestmark = pytest.mark.skipif(
+    os.environ.get("BRLV_SLOW") != "1", reason="slow: set BRLV_SLOW=1 (make test-slow)"
+)
+
+
+@pytest.fixture(scope="module")
+def car_plan():
+    scene = make_scene("car_entry")
+    robot = load_robot("talos", torque_scale=1.0)
+    cfg = SequencerConfig(connect_check=True, max_time=600.0)
+    result = plan(scene, robot, config=cfg)
+    assert result.success, result.reason
+    return scene, robot, cfg, result.plan.states
+
+
+def test_every_transition_is_timed_and_does_not_jump(car_plan):
+    """Every key pose passes the independent RNEA check; every transition, connected again
+    here, has a duration window and no actuated joint changing by more than the check's
+    limit between consecutive IK samples (recomputed from the samples)."""
+    scene, robot, cfg, states = car_plan
+    assert states[-1].com[2] - states[0].com[2] >= scene.goal["height"]
+    for s in states:
+        assert check_state(robot, s.q, s.contacts, s.wrenches, s.tau).ok(), (s.phase, s.target_limb)
+    for k, (a, b) in enumerate(itertools.pairwise(states)):
+        path = connect(robot, a, b, scene.bodies)
+        assert segment_timing(robot, path)[0].feasible, k
+        pairs = itertools.pairwise(path.q_samples)
+        steps = [np.abs(pin.difference(robot.model, x, y)[6:]).max() for x, y in pairs]
+        assert max(steps) <= cfg.connect_max_joint_step + 1e-12, (k, max(steps))
+
+
+def test_talos_executes_the_whole_car_entry_in_pybullet(car_plan):
+    """Issue 5's property for the car entry: every segment executes with no fall, no grasp
+    lost, every contact slipping less than 2 cm, the swing limb at its target, and the
+    applied torques within the motors' instantaneous and 3 s average limits."""
+    scene, robot, _, states = car_plan
+    with Executor(robot, scene.bodies) as ex:
+        segs = execute_states(ex, robot, states, scene.bodies)
+    assert len(segs) == len(states) - 1
+    failed = [(k, s.reason) for k, s in enumerate(segs) if not s.success]
+    assert not failed, failed
+    for k, s in enumerate(segs):
+        rep = s.report
+        assert s.window is not None and s.window[0] <= s.duration <= s.window[1], k
+        assert not rep.fall and not rep.lost_grasp, k
+        assert max(np.nan_to_num(list(rep.max_slip.values()))) < 0.02, (k, rep.max_slip)
+        assert rep.peak_tau_ratio <= 1.0 + 1e-9 and rep.peak_average_ratio <= 1.0 + 1e-9, k
