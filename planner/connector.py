@@ -35,6 +35,33 @@ orientation goes from the start to the end orientation by a slerp driven by a qu
 smoothstep of ``sigma / sigma_approach``: the limb is aligned with the target from the
 approach point on.
 
+Limbs under another body (an addition to the paper). A body the limb touches at its start
+pose (within 10 mm) and comes closer to when the limb rises 2 cm along the start normal
+*overhangs* it: on the 70 deg step ladder the next tread lies 9.9 mm over the toes of a foot
+5 mm above its own tread. Rising first, as the plain path does, goes through it (measured on
+the lift-checked 0.35 m plan's segment 19: the spline 60 mm into step 2, the PyBullet
+closest points of the IK samples 41 mm, 74 % of them converged; executed, the foot pushed on
+step 2 and landed 32 mm beside its target). Such a swing first backs out: the departure
+point is the smallest shift of the limb in the start contact's tangent plane (16
+directions, the first tried the one away from the overhanging body; 1 cm steps up to 25 cm)
+from which it rises straight along the start normal to the approach point's height keeping
+``margin / 2`` of every body but the one it stands on, the way there not penetrating any.
+The path is then start -> departure point (the shift, ``margin / 2`` up; the start tangent
+points to it) -> top of the rise -> half-way from there to the approach point -> approach
+-> end at ``sigma`` 0, 0.15, 0.45, 0.65, 0.8, 1; the last two inner points are the via
+points, pushed as above, and until the top of the rise a sample or via point near the
+overhanging body pushes along the departure direction. The overhanging body may be closer
+than ``margin / 2`` before the departure point but is not penetrated; after it, it keeps
+``margin / 2``. Symmetrically, when the limb at its target is within ``margin`` under a
+body it would come closer to by rising (a foot's ankle 15 mm under the tread above its
+target), the approach point lies ``approach_distance`` over an arrival point found the same
+way from the target, 1 cm over the target surface at ``sigma`` 0.92, and the limb slides in
+from there (the end tangent points from the arrival point to the target). The plain landing
+from the slid approach point went 7 to 24 mm (convex hulls) into the tread above on every
+Talos foot swing of the 0.35 m and the 0.6-torque step-ladder plans, and caught it in
+PyBullet (segment 19 with the departure alone: 74 N on step 3, landed 23 mm off). Where no
+departure or arrival exists within 25 cm, the plain path is kept.
+
 The horizontal CoM moves on the straight line between the key poses' CoMs, linear in
 ``sigma``. Time enters only through ``sigma = phase(s)``, ``s = t / T``, with the quintic
 ``phase(s) = 10 s^3 - 15 s^4 + 6 s^5``: velocities and accelerations of the swing frame, of the
@@ -145,7 +172,7 @@ from scipy.interpolate import CubicSpline
 from planner.brlv import BRLV
 from planner.collision import body_shape, distance_request, robot_shapes
 from planner.contact import FRICTION_CONES, ContactState
-from planner.exceptions import InfeasibleStance, InvalidInput, PlannerError
+from planner.exceptions import InfeasibleStance, InvalidInput, NoSolutionFound, PlannerError
 from planner.ik import solve_ik
 from planner.robot import Robot, load_robot
 from planner.state import RobotState
@@ -163,6 +190,17 @@ AVERAGE_RATIO = 0.7
 #: Path parameters of the via points and of the approach point (authors: ~0.65 and 0.8).
 VIA_KNOTS = (0.3, 0.6)
 APPROACH_KNOT = 0.8
+#: Path parameters of the departure point and of the two via points of a swing that first
+#: leaves an overhanging body (:func:`swing_path`).
+DEPARTURE_KNOTS = (0.15, 0.45, 0.65)
+#: Path parameter of the arrival point of a swing whose target lies under another body
+#: (:func:`swing_path`). At 0.9 the 0.6-torque step-ladder plan's segment 10 fell at every
+#: duration from 5 s (the whole-body IK on another branch of the grasping left arm, 0.26 rad
+#: off at sigma 0.15; it executes at 3 to 4.5 s); at 0.92 it executes at 3 to 8 s (0.88: falls).
+ARRIVAL_KNOT = 0.92
+#: Height [m] of the arrival point over the target surface (0.5 cm: the spline dipped 0.8 mm
+#: into the target surface on the way in).
+ARRIVAL_LIFT = 0.01
 #: Tolerance on the normalised torque peaks (QP round-off at an active torque bound) [-].
 LIMIT_TOL = 1e-6
 #: Fractions of the way between a remove's key poses' horizontal CoMs at which the lift-off
@@ -203,8 +241,10 @@ class SwingPath:
 
     Attributes:
         limb: the swing limb.
-        knots: path parameters of ``points``, shape (5,): start, via 1, via 2, approach, end.
-        points: start, via 1, via 2, approach and end positions [m], world, shape (5, 3).
+        knots: path parameters of ``points``, shape (5,): start, via 1, via 2, approach, end;
+            (6,) or (7,) with a departure point after the start or an arrival point before
+            the end (:func:`swing_path`).
+        points: the positions [m], world, at ``knots``, shape (len(knots), 3).
         rotation_start: contact frame orientation at the start, shape (3, 3), world.
         rotation_end: orientation at the end (the target contact's), shape (3, 3), world.
         via_clearance: distance [m] of the limb's distal shapes to the nearest body at each
@@ -224,7 +264,7 @@ class SwingPath:
     @property
     def approach_point(self) -> np.ndarray:
         """The approach point [m], world."""
-        return self.points[3]
+        return self.points[int(np.flatnonzero(self.knots == APPROACH_KNOT)[0])]
 
     def position(self, sigma: np.ndarray | float) -> np.ndarray:
         """Contact frame origin [m], world, at path parameter(s) ``sigma`` in [0, 1]."""
@@ -232,7 +272,7 @@ class SwingPath:
 
     def rotation(self, sigma: float) -> np.ndarray:
         """Contact frame orientation at ``sigma``: slerp reaching the end at the approach."""
-        u = float(_smoothstep(min(max(sigma, 0.0) / self.knots[3], 1.0)))
+        u = float(_smoothstep(min(max(sigma, 0.0) / APPROACH_KNOT, 1.0)))
         w = pin.log3(self.rotation_start.T @ self.rotation_end)
         return self.rotation_start @ pin.exp3(u * w)
 
@@ -301,6 +341,99 @@ def _touching(shapes: _LimbShapes, position, rotation, tol: float = 0.01) -> lis
     return out
 
 
+def _alone(shapes: _LimbShapes, b: int, position, rotation) -> float:
+    """Distance [m] of the limb shapes at ``position`` (world) to obstacle ``b`` alone."""
+    others = [i for i in range(len(shapes.bshapes)) if i != b]
+    return shapes.clearance(position, rotation, others)[0]
+
+
+def _overhanging(
+    shapes: _LimbShapes, touched: Sequence[int], position, rotation, rise: float = 0.02
+) -> list[int]:
+    """The touched bodies the limb runs into when it rises ``rise`` [m] along its contact
+    normal (the contact frame's z axis, world) from ``position``: a tread over the toes,
+    as opposed to the surface the limb stands on, which it leaves that way."""
+    up = np.asarray(position, dtype=float) + rise * rotation[:, 2]
+    return [
+        b
+        for b in touched
+        if _alone(shapes, b, up, rotation) < _alone(shapes, b, position, rotation)
+    ]
+
+
+@dataclass(frozen=True)
+class _Departure:
+    """Where a swing leaves an overhanging body: ``shift`` [m] along ``direction`` (unit,
+    world, in the start contact's tangent plane), from which the limb rises straight along
+    the start normal to ``height`` [m] over its start position clear of every body but its
+    support."""
+
+    direction: np.ndarray
+    shift: float
+    height: float
+
+
+def _departure(
+    shapes: _LimbShapes,
+    position,
+    rotation,
+    support: Sequence[int],
+    height: float,
+    clearance: float,
+    *,
+    lift: float,
+    max_shift: float = 0.25,
+    step: float = 0.01,
+    directions: int = 16,
+    rises: int = 16,
+) -> _Departure:
+    """The smallest shift of the limb in its start contact's tangent plane after which it
+    can rise along the start normal without coming closer than ``clearance`` [m] to any
+    body but ``support`` (indices of the bodies it stands on).
+
+    The limb, at ``position`` (world) with ``rotation`` (its start pose), is moved by
+    ``lift`` [m] along the start normal and ``shift`` along one of ``directions`` directions
+    of the tangent plane, then raised to ``height`` [m] over ``position`` (checked at
+    ``rises`` heights). On the way there (rising linearly to ``lift`` while shifting), the
+    limb may start closer than ``clearance`` to a body (the tread over the toes) but may
+    not penetrate one.
+
+    Raises:
+        NoSolutionFound: no shift up to ``max_shift`` [m] clears the limb.
+    """
+    p0 = np.asarray(position, dtype=float)
+    n0, t1, t2 = rotation[:, 2], rotation[:, 0], rotation[:, 1]
+    skip = list(support)
+    heights = np.linspace(lift, max(height, lift), rises)
+
+    def clear(p) -> bool:
+        return shapes.clearance(p, rotation, skip)[0] >= clearance
+
+    def way_free(u, a) -> bool:  # the way there, rising linearly to the lift: no penetration
+        return all(
+            shapes.clearance(p0 + f * (a * u + lift * n0), rotation, skip)[0] >= 0.0
+            for f in np.linspace(0.0, 1.0, int(np.ceil(a / step)) + 1)[1:]
+        )
+
+    # directions tried from the one most away from the nearest body (ties: the first wins)
+    n_away = shapes.clearance(p0, rotation, skip)[1]
+    phis = np.linspace(0.0, 2 * np.pi, directions, endpoint=False)
+    phis = sorted(phis, key=lambda f: -(np.cos(f) * t1 + np.sin(f) * t2) @ n_away)
+    best = None
+    for phi in phis:
+        u = np.cos(phi) * t1 + np.sin(phi) * t2
+        for a in np.arange(step, max_shift + 0.5 * step, step):
+            if best is not None and a >= best.shift:
+                break
+            if all(clear(p0 + a * u + h * n0) for h in heights):
+                if way_free(u, a):
+                    best = _Departure(u, float(a), float(height))
+                break
+    if best is None:
+        raise NoSolutionFound(f"no departure within {max_shift} m clears the limb")
+    return best
+
+
 def swing_path(
     robot: Robot,
     limb: str,
@@ -330,6 +463,11 @@ def swing_path(
             are left out: they cannot be cleared).
         max_pushes: cap on the number of pushes.
         check_samples: samples of the spline checked between the points.
+
+    A limb starting under another body leaves it first along a departure point, and a target
+    under another body is reached by sliding in from an arrival point (module docstring):
+    the path then has 6 or 7 points (``SwingPath.knots``); the end poses, the approach point
+    ``approach_distance`` off the target surface and the zero end velocities are kept.
     """
     q_start = robot.check_configuration(q_start, "q_start")
     m = robot.model
@@ -339,11 +477,12 @@ def swing_path(
     p0, R0 = oMs.translation.copy(), oMs.rotation.copy()
     p3 = target.position + approach_distance * target.normal
     p4 = np.array(target.position)
-    via = [p0 + (p3 - p0) * k / 3.0 for k in (1, 2)]
-    knots = np.array([0.0, *VIA_KNOTS, APPROACH_KNOT, 1.0])
+    length = float(np.linalg.norm(p3 - p0) + approach_distance)  # scale of the end tangents
     shapes = _LimbShapes(robot, limb, q_start, bodies)
     start_bodies = _touching(shapes, p0, R0)
     end_bodies = _touching(shapes, p4, target.rotation)
+    overhang = _overhanging(shapes, start_bodies, p0, R0)
+    support = [b for b in start_bodies if b not in overhang]
     if trunk_configurations:
         # a trunk shape the limb starts or ends near (a hand resting on the hip) cannot be
         # kept clear of: left out
@@ -361,27 +500,36 @@ def swing_path(
         ]
         shapes.bshapes = [shapes.bshapes[k] for k in keep]
         shapes.btf = [shapes.btf[k] for k in keep]
-    length = float(np.linalg.norm(p3 - p0) + approach_distance)
-
-    def spline(pts):
-        return CubicSpline(
-            knots, np.array(pts), bc_type=((1, R0[:, 2] * length), (1, -target.normal * length))
-        )
-
-    def rot(sigma):
-        u = float(_smoothstep(min(sigma / knots[3], 1.0)))
-        return R0 @ pin.exp3(u * pin.log3(R0.T @ target.rotation))
-
-    def away(n, b):
-        if b in end_bodies:  # near the target body: rise along its normal (over its edge)
-            return np.array(target.normal)
-        if b in start_bodies:
-            return R0[:, 2]
-        return n
 
     pushes = 0
     nt = np.array(target.normal)
-    for _ in range(max_pushes):  # approach pose near another body: slide parallel to the surface
+    arrival = None
+    near = [
+        b
+        for b in range(len(bodies))
+        if b not in end_bodies and _alone(shapes, b, p4, target.rotation) < margin
+    ]
+    if _overhanging(shapes, near, p4, target.rotation):  # the target under another body
+        try:
+            arrival = _departure(
+                shapes,
+                p4,
+                target.rotation,
+                end_bodies,
+                approach_distance,
+                0.5 * margin,
+                lift=ARRIVAL_LIFT,
+            )
+        except NoSolutionFound:  # no way in from the side: the approach point slides instead
+            arrival = None
+    if arrival is not None:  # approach point over the arrival point, which slides in
+        behind = p4 + arrival.shift * arrival.direction
+        p3 = behind + approach_distance * nt
+        landing = [behind + ARRIVAL_LIFT * nt]
+    else:
+        landing = []
+    for _ in range(max_pushes if arrival is None else 0):
+        # approach pose near another body: slide parallel to the surface
         dist, n, b = shapes.clearance(p3, target.rotation, end_bodies)
         if dist >= 0.5 * margin:
             break
@@ -390,46 +538,100 @@ def swing_path(
             break
         p3 = p3 + tangential / np.linalg.norm(tangential) * (0.5 * margin - dist + 0.005)
         pushes += 1
-    via = [p0 + (p3 - p0) * k / 3.0 for k in (1, 2)]
+    departure = None
+    if overhang:  # the limb under another body (toes under the next tread): leave it first
+        try:
+            departure = _departure(
+                shapes,
+                p0,
+                R0,
+                support,
+                float((p3 - p0) @ R0[:, 2]),
+                0.5 * margin,
+                lift=0.5 * margin,
+            )
+        except NoSolutionFound:  # nowhere to go: the path of a limb without overhang
+            departure = None
+    last = (ARRIVAL_KNOT,) if landing else ()
+    if departure is None:
+        knots = np.array([0.0, *VIA_KNOTS, APPROACH_KNOT, *last, 1.0])
+        inner = [p0 + (p3 - p0) * k / 3.0 for k in (1, 2)]
+        tangent0 = R0[:, 2] * length
+        exempt = list(start_bodies)  # not checked before the first inner point
+    else:
+        knots = np.array([0.0, *DEPARTURE_KNOTS, APPROACH_KNOT, *last, 1.0])
+        back = p0 + departure.shift * departure.direction
+        top = back + departure.height * R0[:, 2]
+        inner = [back + 0.5 * margin * R0[:, 2], top, 0.5 * (top + p3)]
+        tangent0 = (inner[0] - p0) / knots[1]
+        exempt = list(support)
+    vias = (len(inner) - 2, len(inner) - 1)  # indices in ``inner`` of the two via points
+    if landing:  # slides in from the arrival point
+        tangent1 = (p4 - landing[0]) / (1.0 - ARRIVAL_KNOT)
+    else:
+        tangent1 = -target.normal * length
+
+    def spline(pts):
+        return CubicSpline(knots, np.array(pts), bc_type=((1, tangent0), (1, tangent1)))
+
+    def rot(sigma):
+        u = float(_smoothstep(min(sigma / APPROACH_KNOT, 1.0)))
+        return R0 @ pin.exp3(u * pin.log3(R0.T @ target.rotation))
+
+    def away(n, b, sigma):
+        if departure is not None and b in overhang and sigma <= knots[vias[0] + 1]:
+            return departure.direction  # still under it: back off along the departure
+        if b in end_bodies:  # near the target body: rise along its normal (over its edge)
+            return np.array(target.normal)
+        if b in start_bodies:
+            return R0[:, 2]
+        return n
+
     for _ in range(max_pushes):  # the paper's rule: push colliding via points along the normal
         moved = False
-        for i in range(2):
-            dist, n, b = shapes.clearance(via[i], rot(knots[1 + i]))
+        for i in vias:
+            sigma = knots[1 + i]
+            dist, n, b = shapes.clearance(inner[i], rot(sigma))
             if dist < margin:
-                via[i] = via[i] + away(n, b) * (margin - dist + 0.005)
+                inner[i] = inner[i] + away(n, b, sigma) * (margin - dist + 0.005)
                 pushes += 1
                 moved = True
         if moved:
             continue
         # addition: samples of the spline between the points
-        sp = spline([p0, *via, p3, p4])
+        sp = spline([p0, *inner, p3, *landing, p4])
         worst = None
-        for sigma in np.linspace(0.0, knots[3], check_samples + 1)[1:-1]:
-            near_end = sigma > knots[2]
-            skip = (start_bodies if sigma < knots[1] else []) + (end_bodies if near_end else [])
+        for sigma in np.linspace(0.0, APPROACH_KNOT, check_samples + 1)[1:-1]:
+            near_end = sigma > knots[1 + vias[1]]
+            skip = (exempt if sigma < knots[1] else []) + (end_bodies if near_end else [])
             x, R = sp(sigma), rot(sigma)
-            dist, n, b = shapes.clearance(x, R, skip)
-            n = away(n, b)
+            dist, n, b = shapes.clearance(x, R, skip + overhang if sigma < knots[1] else skip)
+            n = away(n, b, sigma)
             if dist < 0.5 * margin and (worst is None or dist < worst[0]):
                 worst = (dist, n, sigma)
-            if near_end and end_bodies:
+            guarded = []  # bodies that may come closer than the margin but not be penetrated
+            if near_end:
                 # the target body itself between via 2 and the approach point: the margin is
                 # not required there (the hand closes on it) but it may not be penetrated
                 # (measured: fingertips 20 mm inside a tread's front edge 9 cm before the
                 # target caught the edge in PyBullet)
-                others = [k for k in range(len(shapes.bshapes)) if k not in end_bodies]
-                d_end, n_end, b_end = shapes.clearance(x, R, others)
-                eff = d_end + 0.5 * margin  # < 0.5 margin exactly when penetrating
-                if d_end < 0 and (worst is None or eff < worst[0]):
-                    worst = (eff, away(n_end, b_end), sigma)
+                guarded += end_bodies
+            if departure is not None and sigma < knots[1]:
+                guarded += overhang  # on the way back from under it, it starts closer
+            if guarded:
+                others = [k for k in range(len(shapes.bshapes)) if k not in guarded]
+                d_in, n_in, b_in = shapes.clearance(x, R, others)
+                eff = d_in + 0.5 * margin  # < 0.5 margin exactly when penetrating
+                if d_in < 0 and (worst is None or eff < worst[0]):
+                    worst = (eff, away(n_in, b_in, sigma), sigma)
         if worst is None:
             break
         dist, n, sigma = worst
-        i = 0 if abs(sigma - knots[1]) < abs(sigma - knots[2]) else 1
-        via[i] = via[i] + n * (margin - dist + 0.005)
+        i = int(np.argmin([abs(sigma - k) for k in knots[1 : 1 + len(inner)]]))
+        inner[i] = inner[i] + n * (margin - dist + 0.005)
         pushes += 1
-    pts = np.array([p0, *via, p3, p4])
-    clear = tuple(float(shapes.clearance(via[i], rot(knots[1 + i]))[0]) for i in range(2))
+    pts = np.array([p0, *inner, p3, *landing, p4])
+    clear = tuple(float(shapes.clearance(inner[i], rot(knots[1 + i]))[0]) for i in vias)
     return SwingPath(
         limb, _ro(knots), _ro(pts), _ro(R0), _ro(target.rotation), clear, pushes, spline(pts)
     )
