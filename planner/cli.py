@@ -353,7 +353,7 @@ def plan_main(argv=None) -> int:
     if st.connect_checks:
         rows.append(
             (
-                "transitions timed / without a window",
+                "transitions timed / refused",
                 f"{st.connect_checks} / {st.connect_rejections}",
             )
         )
