@@ -50,3 +50,20 @@ def assert_states_check(robot, bodies, states, clearance: float = 1.5e-3) -> Non
 def double_support(talos):
     q = np.array(talos.q_reference)
     return q, stance_at(talos, q, ["right_foot", "left_foot"])
+
+
+def assert_whole_plan_executed(segments, n_states: int) -> None:
+    """Every segment of a plan of ``n_states`` key poses executed successfully
+    (:func:`planner.playback.execute_states`), at a duration inside its window, with no fall,
+    no grasp lost, every contact slipping less than 2 cm and the applied torques within the
+    motors' instantaneous (``tau_max / 0.7``) and 3 s average (``tau_max``) limits."""
+    assert len(segments) == n_states - 1
+    failed = [(k, s.reason) for k, s in enumerate(segments) if not s.success]
+    assert not failed, failed
+    for k, s in enumerate(segments):
+        rep = s.report
+        assert s.window is not None and s.window[0] <= s.duration <= s.window[1], k
+        assert not rep.fall and not rep.lost_grasp, k
+        assert max(np.nan_to_num(list(rep.max_slip.values()))) < 0.02, (k, rep.max_slip)
+        assert rep.peak_tau_ratio <= 1.0 + 1e-9, k
+        assert rep.peak_average_ratio <= 1.0 + 1e-9, k

@@ -14,6 +14,7 @@ import os
 import numpy as np
 import pinocchio as pin
 import pytest
+from conftest import assert_whole_plan_executed
 
 from planner.connector import connect, segment_timing
 from planner.executor import Executor
@@ -61,12 +62,4 @@ def test_talos_executes_the_whole_car_entry_in_pybullet(car_plan):
     scene, robot, _, states = car_plan
     with Executor(robot, scene.bodies) as ex:
         segs = execute_states(ex, robot, states, scene.bodies)
-    assert len(segs) == len(states) - 1
-    failed = [(k, s.reason) for k, s in enumerate(segs) if not s.success]
-    assert not failed, failed
-    for k, s in enumerate(segs):
-        rep = s.report
-        assert s.window is not None and s.window[0] <= s.duration <= s.window[1], k
-        assert not rep.fall and not rep.lost_grasp, k
-        assert max(np.nan_to_num(list(rep.max_slip.values()))) < 0.02, (k, rep.max_slip)
-        assert rep.peak_tau_ratio <= 1.0 + 1e-9 and rep.peak_average_ratio <= 1.0 + 1e-9, k
+    assert_whole_plan_executed(segs, len(states))

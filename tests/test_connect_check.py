@@ -3,25 +3,16 @@ only if the key-pose connector finds it a duration window (:func:`segment_timing
 
 from __future__ import annotations
 
-import itertools
-
 import numpy as np
 from test_connector import step_ladder_06_plan
+from test_lift_off_check import _foot_removes
 
 from planner.connector import connect, segment_timing
 from planner.sequencer import SequencerConfig, _Sequencer, default_selector
 
 
-def _foot_removes(states):
-    return [
-        (a, b)
-        for a, b in itertools.pairwise(states)
-        if b.phase == "remove" and b.target_limb.endswith("foot") and a.contact(b.target_limb)
-    ]
-
-
-def _sequencer(scene, robot, check: bool) -> _Sequencer:
-    cfg = SequencerConfig(connect_check=check)
+def _sequencer(scene, robot, **config) -> _Sequencer:
+    cfg = SequencerConfig(**config)
     return _Sequencer(scene, robot, default_selector(scene, cfg), cfg)
 
 
@@ -36,7 +27,7 @@ def test_transitions_without_a_duration_window_are_refused():
     timed = [segment_timing(robot, connect(robot, a, b, scene.bodies))[0] for a, b in removes]
     windows = [t.feasible for t in timed]
     assert any(windows) and not all(windows), windows
-    off, on = _sequencer(scene, robot, False), _sequencer(scene, robot, True)
+    off, on = _sequencer(scene, robot), _sequencer(scene, robot, connect_check=True)
     for (a, b), ok in zip(removes, windows, strict=True):
         free, _ = off.remove(a, b.target_limb)
         np.testing.assert_allclose(free.q, b.q, atol=1e-9)  # the plan's remove, recomputed
@@ -68,8 +59,7 @@ def test_transitions_whose_path_jumps_are_refused():
     dq = np.abs(np.diff(qs[:, 7:], axis=0))  # revolute joints: plain differences
     assert step == np.max(dq) > 0 and joint in robot.joint_names
     for limit, accepted in ((0.5 * step, False), (2.0 * step, True)):
-        cfg = SequencerConfig(connect_check=True, connect_max_joint_step=limit)
-        seq = _Sequencer(scene, robot, default_selector(scene, cfg), cfg)
+        seq = _sequencer(scene, robot, connect_check=True, connect_max_joint_step=limit)
         got, _ = seq.remove(a, b.target_limb)
         assert (got is not None) == accepted, seq.last_reason
         if not accepted:

@@ -13,6 +13,7 @@ import itertools
 
 import numpy as np
 import pytest
+from conftest import assert_whole_plan_executed
 
 from planner.executor import Executor
 from planner.playback import execute_segment
@@ -110,16 +111,7 @@ def test_g1_executes_the_whole_step_ladder_climb_in_pybullet(g1_plan):
     scene, robot, result = g1_plan
     with Executor(robot, scene.bodies) as ex:
         segs = execute_states(ex, robot, result.plan.states, scene.bodies)
-    assert len(segs) == len(result.plan.states) - 1
-    failed = [(k, s.reason) for k, s in enumerate(segs) if not s.success]
-    assert not failed, failed
-    for k, s in enumerate(segs):
-        rep = s.report
-        assert s.window is not None and s.window[0] <= s.duration <= s.window[1], k
-        assert not rep.fall and not rep.lost_grasp, k
-        assert max(np.nan_to_num(list(rep.max_slip.values()))) < 0.02, (k, rep.max_slip)
-        assert rep.peak_tau_ratio <= 1.0 + 1e-9, k
-        assert rep.peak_average_ratio <= 1.0 + 1e-9, k
+    assert_whole_plan_executed(segs, len(result.plan.states))
     starts = result.plan.states[:-1]
     ratios = [
         round(_recorded_average_ratio(robot, a.tau, s.report), 3)
