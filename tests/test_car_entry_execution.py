@@ -40,11 +40,13 @@ def car_plan():
 
 
 def test_every_transition_is_timed_and_does_not_jump(car_plan):
-    """Every key pose passes the independent RNEA check; every transition, connected again
-    here, has a duration window and no actuated joint changing by more than the check's
-    limit between consecutive IK samples (recomputed from the samples)."""
+    """Both feet end on the car floor; every key pose passes the independent RNEA check;
+    every transition, connected again here, has a duration window and no actuated joint
+    changing by more than the check's limit between consecutive IK samples (recomputed from
+    the samples)."""
     scene, robot, cfg, states = car_plan
-    assert states[-1].com[2] - states[0].com[2] >= scene.goal["height"]
+    for foot in robot.feet:  # the goal: both feet on the car floor
+        assert scene.candidate(states[-1].contact(foot).label).kind == "car_floor", foot
     for s in states:
         assert check_state(robot, s.q, s.contacts, s.wrenches, s.tau).ok(), (s.phase, s.target_limb)
     for k, (a, b) in enumerate(itertools.pairwise(states)):
