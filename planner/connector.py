@@ -77,6 +77,21 @@ Such a limb is therefore held only until ``release`` (``sigma`` = 0.5): its wren
 and then the limb leaves along its contact normal to its end pose (cubic Hermite in a
 smoothstep of the remaining ``sigma``, zero speed at both ends). A limb whose end pose is its
 contact's (the hands') is held, with its load decreasing as ``1 - sigma``, to the end.
+A lifted limb under another body (a body within ``margin`` it comes closer to when rising
+2 cm, and which the plain lift along the normal penetrates) backs out first, as a swing
+does (:func:`_lifted_path`, :func:`_departure`): contact -> departure point (shifted in the
+contact's tangent plane, ``margin / 2`` up) -> ``approach_distance`` up from there (the
+shift clears a straight rise to the end pose's height) -> end pose, a cubic spline with
+chord-length knots in the remaining ``sigma``'s smoothstep, the contact orientation held
+until the top of the rise. Measured on the lift-checked 0.35 m step-ladder plan's segment
+21 (left foot leaving step 1, its ankle 15 mm under step 2, to an end pose 41 cm up and
+50 cm back): the plain lift took the ankle 23 mm into step 2 at 4 cm; the IK samples after
+the release stalled there (left foot 20 to 32 mm off, 89 % converged); backing out 9 cm
+first, all converge (contact errors < 0.1 mm). The segment still has no duration window
+(8 s: instantaneous 1.18 on the standing hip ``leg_right_3`` at ``sigma`` 0.59, 1.15
+before): the release posture is 1.28 rad from the end key pose (the arms holding the rails
+fold as the CoM moves 8 cm forward and unfold as the base rises 15 cm after the release,
+the left knee straight until then), and half of the path carries that motion.
 The posture at ``release`` is the lift-off: the limb touching its contact with zero wrench,
 which every continuous motion from the loaded to the lifted limb passes. When that posture at
 the end key pose's CoM exceeds the instantaneous limits (:func:`lift_off`; the posture is held
@@ -638,6 +653,99 @@ def swing_path(
     )
 
 
+@dataclass(frozen=True)
+class _LiftedPath:
+    """The contact frame of a limb lifted off its contact after ``release`` (world frame):
+    ``pose(u)`` for ``u`` in [0, 1] (0: at the contact, 1: the end key pose). Without a
+    ``departure`` a cubic Hermite along the contact normal (zero end speed); with one, a
+    cubic spline through the contact, the departure point, the top of the rise and the end
+    pose, the start orientation held until the top (module docstring)."""
+
+    position0: np.ndarray
+    rotation0: np.ndarray
+    position1: np.ndarray
+    rotation1: np.ndarray
+    departure: _Departure | None = None
+    _spline: CubicSpline | None = field(default=None, repr=False)
+
+    def pose(self, u: float) -> tuple[np.ndarray, np.ndarray]:
+        """``(position [m], rotation)`` of the contact frame (world) at ``u`` in [0, 1]."""
+        u = float(np.clip(u, 0.0, 1.0))
+        p0, R0, p1, R1 = self.position0, self.rotation0, self.position1, self.rotation1
+        if self._spline is None:
+            length = float(np.linalg.norm(p1 - p0))
+            h00, h10, h01 = 2 * u**3 - 3 * u**2 + 1, u**3 - 2 * u**2 + u, -2 * u**3 + 3 * u**2
+            pos = h00 * p0 + h10 * length * R0[:, 2] + h01 * p1
+            return pos, R0 @ pin.exp3(u * pin.log3(R0.T @ R1))
+        top = float(self._spline.x[2])
+        w = float(_smoothstep(max(u - top, 0.0) / (1.0 - top)))
+        return np.asarray(self._spline(u)), R0 @ pin.exp3(w * pin.log3(R0.T @ R1))
+
+
+def _plain_lift_clearance(
+    shapes: _LimbShapes, path: _LiftedPath, bodies: Sequence[int], checks: int
+) -> list[float]:
+    """Distances [m] of the limb shapes to ``bodies`` (indices) at ``checks`` poses of the
+    plain lift ``path`` after its start (negative: penetration)."""
+    out = []
+    for u in np.linspace(0.0, 1.0, checks + 1)[1:]:
+        pos, R = path.pose(float(u))
+        out += [_alone(shapes, b, pos, R) for b in bodies]
+    return out
+
+
+def _lifted_path(
+    robot: Robot,
+    contact: ContactState,
+    position1: np.ndarray,
+    rotation1: np.ndarray,
+    q_start: np.ndarray,
+    bodies: Sequence,
+    *,
+    margin: float,
+    rise: float,
+    top: float,
+    checks: int = 20,
+) -> _LiftedPath:
+    """The lift-off path of a released limb from ``contact`` to its end key pose
+    (``position1`` [m], ``rotation1``, world).
+
+    The limb's shapes are placed as at ``q_start`` relative to its contact frame. When a
+    body within ``margin`` [m] overhangs it (:func:`_overhanging`: the next tread 15 mm over
+    the ankle, farther than a swing's 10 mm touch) and the plain lift along the contact
+    normal penetrates that body at one of ``checks`` poses, the limb first backs out like a
+    swing (:func:`_departure`: the smallest shift in the contact's tangent plane from which
+    it rises straight to ``rise`` [m] over the contact, clear of every body but its support
+    by ``margin / 2``), ``margin / 2`` up, rises to ``top`` [m] over the contact and then goes
+    to its end pose (module docstring); else (or when no departure exists) it leaves along
+    the contact normal, the plain lift.
+    """
+    p0, R0 = np.array(contact.position, dtype=float), np.array(contact.rotation, dtype=float)
+    p1, R1 = np.array(position1, dtype=float), np.array(rotation1, dtype=float)
+    plain = _LiftedPath(_ro(p0), _ro(R0), _ro(p1), _ro(R1))
+    if not bodies:
+        return plain
+    shapes = _LimbShapes(robot, contact.limb, q_start, bodies)
+    touched = _touching(shapes, p0, R0)
+    near = [b for b in range(len(bodies)) if _alone(shapes, b, p0, R0) < margin]
+    overhang = _overhanging(shapes, near, p0, R0)
+    if not overhang or min(_plain_lift_clearance(shapes, plain, overhang, checks)) >= 0.0:
+        return plain  # nothing over the limb, or the plain lift passes it
+    support = [b for b in touched if b not in overhang]
+    try:
+        dep = _departure(shapes, p0, R0, support, rise, 0.5 * margin, lift=0.5 * margin)
+    except NoSolutionFound:  # nowhere to back out to: the plain lift
+        return plain
+    back = p0 + dep.shift * dep.direction
+    up = float(np.clip(top, 0.5 * margin, dep.height))
+    pts = [p0, back + 0.5 * margin * R0[:, 2], back + up * R0[:, 2], p1]
+    chords = np.linalg.norm(np.diff(np.array(pts), axis=0), axis=1)
+    knots = np.concatenate([[0.0], np.cumsum(chords) / chords.sum()])  # chord length
+    tangent0 = (pts[1] - p0) / knots[1]
+    sp = CubicSpline(knots, np.array(pts), bc_type=((1, tangent0), (1, np.zeros(3))))
+    return replace(plain, departure=dep, _spline=sp)
+
+
 # -- whole-body path --------------------------------------------------------------------------
 def _same_pose(a: ContactState, b: ContactState, tol: float = 1e-6) -> bool:
     return bool(
@@ -858,22 +966,28 @@ def connect(
     if lifts and lift_off_scan:
         frac = _lift_off_fraction(robot, start, end, bodies)
     c_rel = c0 + frac * (c1 - c0)  # CoM target at the lift-off
+    lift_paths = {
+        lb: _lifted_path(
+            robot,
+            ct,
+            p1,
+            R1,
+            start.q,
+            bodies,
+            margin=margin,
+            rise=max(float((p1 - ct.position) @ ct.normal), approach_distance),
+            top=approach_distance,
+        )
+        for lb, (ct, p1, R1) in lifts.items()
+    }
 
-    def lifted(ct, p1, R1, x):
-        """The released limb's contact frame after lift-off: it leaves along the contact
-        normal (cubic Hermite, zero speed at both ends) to its end key pose."""
-        u = float(_smoothstep((x - rel) / (1.0 - rel)))
-        L = float(np.linalg.norm(p1 - ct.position))
-        h00, h10, h01 = 2 * u**3 - 3 * u**2 + 1, u**3 - 2 * u**2 + u, -2 * u**3 + 3 * u**2
-        pos = h00 * ct.position + h10 * L * ct.normal + h01 * p1
-        R = ct.rotation @ pin.exp3(u * pin.log3(ct.rotation.T @ R1))
+    def lifted(ct, x):
+        """The released limb's contact frame after lift-off (:func:`_lifted_path`)."""
+        pos, R = lift_paths[ct.limb].pose(float(_smoothstep((x - rel) / (1.0 - rel))))
         return ContactState(ct.limb, pos, R, ct.limits)
 
     def tasks(x):
-        cs = [
-            lifted(ct, *lifts[ct.limb][1:], x) if ct.limb in lifts and x > rel else ct
-            for ct in contacts
-        ]
+        cs = [lifted(ct, x) if ct.limb in lifts and x > rel else ct for ct in contacts]
         if swing is not None:
             lim = end.contact(swing.limb).limits
             cs.append(ContactState(swing.limb, swing.position(x), swing.rotation(x), lim))

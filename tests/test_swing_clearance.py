@@ -21,7 +21,14 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from planner.connector import APPROACH_KNOT, _LimbShapes, connect, swing_path
+from planner.connector import (
+    APPROACH_KNOT,
+    _lifted_path,
+    _LiftedPath,
+    _LimbShapes,
+    connect,
+    swing_path,
+)
 from planner.contact import ContactState
 from planner.pybullet_world import PyBulletWorld
 from planner.robot import load_robot
@@ -143,3 +150,40 @@ def test_swing_from_under_a_tread_leaves_it_first():
     # it leaves backwards (away from the ladder, -x), not up into the tread
     assert swing.position(swing.knots[1])[0] < p0[0] - 0.05
     assert min(swing.via_clearance) >= 0.03 - 1e-6
+
+
+def test_lift_off_from_under_a_tread_backs_out_first():
+    """A remove's released foot with its toe under step 2 (the 0.35 m plan's segment 21:
+    the IK samples after the release stalled 20-32 mm off the lifted path, the ankle held
+    5 mm under step 2) leaves it like a swing: backwards, then up, then to its end pose,
+    without penetrating a body but step 1 (which it stands on at the start). The plain
+    lift along the contact normal goes into step 2."""
+    scene, robot, q, _ = _under_tread()
+    names = [b.name for b in scene.bodies]
+    step1 = names.index("step1")
+    d = robot.model.createData()
+    pin.framesForwardKinematics(robot.model, d, q)
+    oMc = d.oMf[robot.limb("right_foot").frame_id]
+    contact = ContactState("right_foot", oMc.translation.copy(), oMc.rotation.copy())
+    p1 = contact.position + np.array([-0.4, -0.3, 0.4])  # the remove pose: up, back, outward
+    R1 = pin.rpy.rpyToMatrix(0.6, 0.3, 0.0)
+    shapes = _LimbShapes(robot, "right_foot", q, scene.bodies)
+    plain = _LiftedPath(contact.position, contact.rotation, p1, R1)
+    assert min(shapes.clearance(*plain.pose(u), [step1])[0] for u in np.linspace(0, 1, 41)) < -0.01
+    rise = float((p1 - contact.position) @ contact.normal)
+    lift = _lifted_path(robot, contact, p1, R1, q, scene.bodies, margin=0.03, rise=rise, top=0.05)
+    assert lift.departure is not None
+    for u in np.linspace(0.0, 1.0, 201)[1:]:
+        pos, R = lift.pose(float(u))
+        dist, _, b = shapes.clearance(pos, R, [step1])
+        assert dist > -1e-3, (u, names[b] if b < len(names) else b, dist)
+    # the end poses, and it leaves backwards (-x) before it rises past step 2's underside
+    np.testing.assert_allclose(lift.pose(0.0)[0], contact.position, atol=1e-9)
+    np.testing.assert_allclose(lift.pose(1.0)[0], p1, atol=1e-9)
+    np.testing.assert_allclose(lift.pose(1.0)[1], R1, atol=1e-9)
+    assert lift.departure.direction[0] < -0.99 and lift.departure.shift >= 0.05
+    # a lift the tread does not block stays the plain one
+    free = _lifted_path(
+        robot, contact, p1, R1, q, [scene.bodies[step1]], margin=0.03, rise=rise, top=0.05
+    )
+    assert free.departure is None
