@@ -23,7 +23,7 @@ test: $(STAMP)
 	$(BIN)/pytest -q
 
 ## the slow tests: the long fuzz run of the env (1,000 random actions per id; ~15 min) and
-## Talos' whole car entry planned with the connect check and executed in PyBullet (~8 min)
+## Talos' whole car entry planned with the connect check and executed in PyBullet (~6 min)
 test-slow: $(STAMP)
 	BRLV_FUZZ_STEPS=1000 $(BIN)/pytest -q tests/test_env.py -k random_actions
 	BRLV_SLOW=1 $(BIN)/pytest -q tests/test_car_entry_execution.py

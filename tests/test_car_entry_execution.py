@@ -1,6 +1,6 @@
 """Talos gets into the car in PyBullet: the connect-checked car-entry plan executes to the end.
 
-Slow (the plan ~80 s, its execution ~6 min on one core): run with ``BRLV_SLOW=1`` (``make
+Slow (the plan 40-80 s, its execution ~4 min on one core): run with ``BRLV_SLOW=1`` (``make
 test-slow``). With ``SequencerConfig.connect_check`` every transition of the plan has a
 duration window and a path without jumps between IK samples; without it, 3 of the 36 segments
 of the car entry's plan at 1.0 x have no window and are not executed.
