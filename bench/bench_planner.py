@@ -10,13 +10,15 @@ as they are.
 Run: ``.venv/bin/python bench/bench_planner.py [--rock-seeds 3] [--max-time 300]
 [--torque-scale X] [--reach-factor F] [--opt-iterations N --opt-patience P]
 [--max-backtracks B] [--max-states S] [--ik-stall N] [--ik-max-iterations N] [--robot g1]
-[--scene-param KEY=VALUE ...] [--ik-tol POS ROT COM]``
+[--scene-param KEY=VALUE ...] [--ik-tol POS ROT COM] [--connect-check]``
 (``--torque-scale`` overrides every scene's tau_max factor; the next ones override the
 selector's reach filter and the sequencer's budgets (``--ik-stall`` /
 ``--ik-max-iterations``: ``SequencerConfig.ik_stall_iterations`` / ``ik_max_iterations`` of
 the reach IK calls); ``--ik-tol`` sets the IK convergence tolerances of Algorithm 1 and the
 sequencer (``OptimizerConfig.ik_position_tol`` [m], ``ik_rotation_tol`` [rad], ``ik_com_tol``
-[m]); ``--scene-param`` values are read as
+[m]); ``--connect-check`` turns on ``SequencerConfig.connect_check`` (every transition
+connected and timed while planning; the summary line then counts the transitions timed and
+refused); ``--scene-param`` values are read as
 JSON, else as YAML scalars (:func:`scenes.params.parse_params`), and go to every scene's
 generator, e.g.
 ``--scenes vertical_ladder --robot g1 --scene-param ladder_distance=0.4``). A summary line
@@ -93,6 +95,7 @@ def run(
         "generated": st.states_generated,
         "backtracks": st.backtracks,
         "opt_calls": st.optimizer_calls,
+        "connect": (st.connect_checks, st.connect_rejections),
         "time_s": st.time_s,
         "s_per_state": st.time_s / max(st.states_generated, 1),
         "states_ratio": st.states / paper[0] if paper else float("nan"),
@@ -126,6 +129,7 @@ def main(argv=None) -> None:
         "--ik-max-iterations", type=int, default=None, help="reach IK iteration cap (200)"
     )
     ap.add_argument("--robot", default="talos", help="robot profile (talos, g1)")
+    ap.add_argument("--connect-check", action="store_true", help="SequencerConfig.connect_check on")
     ap.add_argument(
         "--ik-tol",
         type=float,
@@ -143,7 +147,7 @@ def main(argv=None) -> None:
     )
     args = ap.parse_args(argv)
     extra = parse_params(args.scene_param)
-    cfg = SequencerConfig(max_time=args.max_time)
+    cfg = SequencerConfig(max_time=args.max_time, connect_check=args.connect_check)
     oc = {
         k: v
         for k, v in (("max_iterations", args.opt_iterations), ("patience", args.opt_patience))
@@ -182,6 +186,9 @@ def main(argv=None) -> None:
         print(f"    moved: {row['moved'] or '-'}\n    stop: {row['reason']}", flush=True)
         print(f"    foot variants chosen: {row['foot_variants'] or '-'}", flush=True)
         print(f"    plan digest: {row['digest']}", flush=True)
+        if cfg.connect_check:
+            timed, refused = row["connect"]
+            print(f"    connect check: {timed} transitions timed, {refused} refused", flush=True)
     for name in dict.fromkeys(n for n, _ in runs):
         mine = [r for r in rows if r["scene"].split(" seed ")[0] == name]
         ok = [r for r in mine if r["success"]]
