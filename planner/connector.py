@@ -1888,6 +1888,7 @@ __all__ = [
     "moving_average",
     "phase",
     "plot_knee_torques",
+    "segment_timing",
     "swing_path",
     "time_trajectory",
     "timing_window",

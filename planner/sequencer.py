@@ -175,7 +175,8 @@ class SequencerConfig:
             window test alone; the joint-step test only refuses more): at 0.6 x the search
             is exhausted at the left foot's remove from the floor (no window), at 1.0 x at
             its reach (max |BRLV| 1.075); with the ladder at 0.35 m, 1.0 x, with or without
-            ``lift_off_check``, after 96 / 204 backtracks.
+            ``lift_off_check``, after 96 / 211 backtracks (with the joint-step test too:
+            86 / 86).
         connect_max_joint_step: see ``connect_check`` [rad]. Car entry at 1.0 x: with the
             joint-step test off, a 34-state plan whose one failing segment (a hand swing,
             a fall) jumped 0.76 rad; at 0.3 rad a 34-state plan (466 generated, 98
@@ -273,7 +274,8 @@ class PlanStats:
         time_s: wall time [s].
         transitions: the plan's transitions, in order.
         connect_checks, connect_rejections: transitions connected and timed by
-            ``SequencerConfig.connect_check``, and those without a duration window.
+            ``SequencerConfig.connect_check``, and those it refused (no duration window, or
+            a joint step above ``connect_max_joint_step``).
     """
 
     states: int
