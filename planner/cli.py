@@ -394,11 +394,11 @@ def plan_main(argv=None) -> int:
         )
     executed = True
     if args.execute and out_plan is not None and len(out_plan.states) > 1:
-        executed = _execute_plan(console, robot, scene, out_plan, args.out)
+        executed = _execute_plan(console, robot, scene, out_plan, args.out, result.connections)
     return 0 if result.success and executed else 1
 
 
-def _execute_plan(console, robot, scene, plan_, out: Path) -> bool:
+def _execute_plan(console, robot, scene, plan_, out: Path, connections=None) -> bool:
     """Execute ``plan_`` in PyBullet; writes the GIF, JSON report and plot; all succeeded?"""
     from rich.table import Table
 
@@ -411,7 +411,7 @@ def _execute_plan(console, robot, scene, plan_, out: Path) -> bool:
     cam = Camera(target=(c[0], c[1], c[2] - 0.15), distance=2.8, yaw=-30, pitch=-10)
     cfg = ExecutorConfig(frame_every=100, frame_size=(320, 240), camera=cam)
     with console.status("executing in PyBullet..."), Executor(robot, scene.bodies, cfg) as ex:
-        segs = execute_states(ex, robot, plan_.states, scene.bodies)
+        segs = execute_states(ex, robot, plan_.states, scene.bodies, connections=connections)
     table = Table(
         title="execution in PyBullet (each segment from its planned start)",
         caption="tau/inst: peak |tau| / (tau_max / 0.7); avg 3 s/max: peak |3 s mean of tau| / "

@@ -746,6 +746,32 @@ def _lifted_path(
     return replace(plain, departure=dep, _spline=sp)
 
 
+def backed_out_lift(
+    robot: Robot,
+    contact: ContactState,
+    q: np.ndarray,
+    bodies: Sequence = (),
+    *,
+    distance: float = 0.05,
+    margin: float = 0.03,
+) -> ContactState | None:
+    """Where a limb released from ``contact`` goes when a body overhangs it: ``distance``
+    [m] along the contact normal from the point it backs out to (:func:`_lifted_path`'s
+    departure: the smallest shift in the contact's tangent plane from which a straight rise
+    clears every body but its support by ``margin / 2``), same orientation, world frame.
+    ``None`` when nothing overhangs the limb at ``q`` (its shapes placed as there), the plain
+    lift along the normal passes, or no departure exists within 25 cm."""
+    c = contact
+    plain = np.asarray(c.position, dtype=float) + distance * np.asarray(c.normal)
+    path = _lifted_path(
+        robot, c, plain, c.rotation, q, bodies, margin=margin, rise=distance, top=distance
+    )
+    if path.departure is None:
+        return None
+    dep = path.departure
+    return replace(c, position=_ro(plain + dep.shift * dep.direction))
+
+
 # -- whole-body path --------------------------------------------------------------------------
 def _same_pose(a: ContactState, b: ContactState, tol: float = 1e-6) -> bool:
     return bool(
@@ -1815,6 +1841,25 @@ def segment_timing(robot: Robot, path: MotionPath) -> tuple[TimingResult, bool]:
     return (alt, True) if alt.feasible else (timing, False)
 
 
+@dataclass(frozen=True)
+class TimedPath:
+    """A transition connected and timed: :func:`connect`'s path and :func:`segment_timing`'s
+    window (``sustained``: found with the wrenches kept within ``tau_max``). The sequencer's
+    ``connect_check`` keeps those of the transitions it accepts
+    (:attr:`planner.sequencer.PlanResult.connections`), so that executing the plan
+    (:func:`planner.playback.execute_states`) does not connect and time them again."""
+
+    path: MotionPath
+    timing: TimingResult
+    sustained: bool
+
+
+def transition_key(a: RobotState, b: RobotState) -> tuple[bytes, bytes, str]:
+    """Key of the transition ``a -> b`` in :attr:`planner.sequencer.PlanResult.connections`:
+    the two configurations (exact bytes) and ``b``'s phase."""
+    return (np.asarray(a.q, dtype=float).tobytes(), np.asarray(b.q, dtype=float).tobytes(), b.phase)
+
+
 # -- Fig. 12 ----------------------------------------------------------------------------------
 def plot_knee_torques(
     robot: Robot,
@@ -1876,9 +1921,11 @@ __all__ = [
     "LiftOff",
     "MotionPath",
     "SwingPath",
+    "TimedPath",
     "TimingResult",
     "TorquePeaks",
     "Trajectory",
+    "backed_out_lift",
     "build_dynamic_wrench_qp",
     "connect",
     "dynamic_wrenches",
@@ -1893,4 +1940,5 @@ __all__ = [
     "time_trajectory",
     "timing_window",
     "torque_peaks",
+    "transition_key",
 ]

@@ -38,10 +38,12 @@ from dataclasses import dataclass, field
 
 from planner.connector import (
     MotionPath,
+    TimedPath,
     TimingResult,
     connect,
     segment_timing,
     time_trajectory,
+    transition_key,
 )
 from planner.exceptions import PlannerError
 from planner.executor import ExecutionReport, Executor
@@ -104,6 +106,7 @@ def execute_segment(
     slip_limit: float = 0.02,
     connect_options: Mapping | None = None,
     sustained_margin: float = 0.05,
+    timed: TimedPath | None = None,
 ) -> SegmentResult:
     """Connect, time and execute the motion from key pose ``a`` to ``b`` (module docstring).
 
@@ -119,14 +122,21 @@ def execute_segment(
         sustained_margin: a segment timed with the ``sustained`` fallback (module docstring)
             is executed at ``(1 + sustained_margin) t_min`` (or the window's middle if
             shorter) [-].
+        timed: this transition already connected and timed with the connector's defaults
+            (:class:`~planner.connector.TimedPath`, the sequencer's ``connect_check``):
+            used instead of connecting and timing it again; ignored with
+            ``connect_options``.
     """
     planned = (float(a.brlv_max), float(b.brlv_max))
-    try:
-        path = connect(robot, a, b, bodies, **dict(connect_options or {}))
-    except PlannerError as e:
-        msg = f"connect: {e}"
-        return SegmentResult(a.phase, b.phase, b.target_limb, None, 0.0, False, msg, planned)
-    timing, sustained = segment_timing(robot, path)
+    if timed is not None and not connect_options:
+        path, timing, sustained = timed.path, timed.timing, timed.sustained
+    else:
+        try:
+            path = connect(robot, a, b, bodies, **dict(connect_options or {}))
+        except PlannerError as e:
+            msg = f"connect: {e}"
+            return SegmentResult(a.phase, b.phase, b.target_limb, None, 0.0, False, msg, planned)
+        timing, sustained = segment_timing(robot, path)
     window = (float(timing.t_min), float(timing.t_max)) if timing.feasible else None
     duration = 0.5 * (window[0] + window[1]) if window else float(fallback_duration)
     if sustained:  # its joints sit at tau_max all along: as short as the window allows
@@ -161,12 +171,17 @@ def execute_states(
     bodies: Sequence = (),
     *,
     stop_on_failure: bool = False,
+    connections: Mapping[tuple, TimedPath] | None = None,
     **kwargs,
 ) -> tuple[SegmentResult, ...]:
-    """:func:`execute_segment` on every consecutive pair of ``states``."""
+    """:func:`execute_segment` on every consecutive pair of ``states``; a transition found in
+    ``connections`` (:attr:`planner.sequencer.PlanResult.connections`, keyed by
+    :func:`~planner.connector.transition_key`) is executed on its stored path and window."""
     out = []
+    connections = connections or {}
     for a, b in itertools.pairwise(states):
-        seg = execute_segment(executor, robot, a, b, bodies, **kwargs)
+        timed = connections.get(transition_key(a, b))
+        seg = execute_segment(executor, robot, a, b, bodies, timed=timed, **kwargs)
         out.append(seg)
         if stop_on_failure and not seg.success:
             break

@@ -41,16 +41,26 @@ the same contacts as the IK.
 from __future__ import annotations
 
 import functools
+import itertools
 import logging
 import time
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, fields, replace
+from types import MappingProxyType
 
 import numpy as np
 import pinocchio as pin
 
 from planner.brlv import compute_brlv
-from planner.connector import LIFT_OFF_FRACTIONS, connect, lift_off, segment_timing
+from planner.connector import (
+    LIFT_OFF_FRACTIONS,
+    TimedPath,
+    backed_out_lift,
+    connect,
+    lift_off,
+    segment_timing,
+    transition_key,
+)
 from planner.contact import ContactState, contact_from_candidate
 from planner.exceptions import InfeasibleStance, InvalidInput, PlannerError
 from planner.ik import solve_ik
@@ -181,6 +191,12 @@ class SequencerConfig:
             joint-step test off, a 34-state plan whose one failing segment (a hand swing,
             a fall) jumped 0.76 rad; at 0.3 rad a 34-state plan (466 generated, 98
             backtracks) with one failing segment (a foot swing, a fall); at 0.5, 36 of 36.
+        back_out_lift: when the remove's lift of the released limb (``approach_distance``
+            along its contact normal) has no IK solution because a body overhangs the limb
+            (a foot under the next tread), lift it from the point it backs out to instead
+            (:func:`planner.connector.backed_out_lift`). Otherwise (the default) Algorithm 1
+            then starts with the limb on its contact and holds it there
+            (``OptimizerConfig.free_limb_hold``).
     """
 
     optimizer: OptimizerConfig = field(default_factory=lambda: OptimizerConfig(max_iterations=20))
@@ -207,6 +223,7 @@ class SequencerConfig:
     skip_failed_removes: bool = False
     connect_check: bool = False
     connect_max_joint_step: float = 0.5
+    back_out_lift: bool = False
 
 
 def sequencer_config_from_dict(data: dict) -> SequencerConfig:
@@ -336,6 +353,10 @@ class PlanResult:
         stats: statistics.
         partial: on failure, the deepest committed sequence as a plan (``None`` if even the
             start state failed); on success the same object as ``plan``.
+        connections: with ``SequencerConfig.connect_check``, the path and duration window
+            of each transition of ``partial`` that the check accepted, by
+            :func:`planner.connector.transition_key` (pass them to
+            :func:`planner.playback.execute_states`); empty without the check.
     """
 
     plan: Plan | None
@@ -343,6 +364,9 @@ class PlanResult:
     reason: str
     stats: PlanStats
     partial: Plan | None = field(default=None, repr=False)
+    connections: Mapping[tuple, TimedPath] = field(
+        default_factory=lambda: MappingProxyType({}), repr=False
+    )
 
 
 class _Budget(Exception):
@@ -390,6 +414,7 @@ class _Sequencer:
         self.t0 = time.perf_counter()
         self.generated = self.backtracks = self.optimizer_calls = self.ik_calls = 0
         self.connect_checks = self.connect_rejections = 0  # SequencerConfig.connect_check
+        self.connections: dict[tuple, TimedPath] = {}  # the transitions it accepted
         self.data = robot.model.createData()
         self.com0: np.ndarray | None = None
         self.last_failure: RobotState | None = None
@@ -476,6 +501,12 @@ class _Sequencer:
         # against the body they were touching
         lifted = replace(c, position=c.position + self.cfg.approach_distance * c.normal)
         q = self._ik(_sorted([*supports, lifted]), current.com, current.q, self.bodies)
+        if q is None and self.cfg.back_out_lift:  # a body over the limb (the next tread)
+            back = backed_out_lift(
+                self.robot, c, current.q, self.bodies, distance=self.cfg.approach_distance
+            )
+            if back is not None:
+                q = self._ik(_sorted([*supports, back]), current.com, current.q, self.bodies)
         q = current.q if q is None else q
         state = self.optimize(supports, q, current.com, "remove", limb)
         if state is None or not self.cfg.lift_off_check or self.lifts_off(current, state):
@@ -503,7 +534,7 @@ class _Sequencer:
             ok, why = False, f"connect: {e}"
         else:
             jump, joint = path.largest_joint_step()
-            timing, _ = segment_timing(self.robot, path)
+            timing, sustained = segment_timing(self.robot, path)
             ok = timing.feasible and jump <= self.cfg.connect_max_joint_step
             why = (
                 f"no duration window for the {b.phase} ({timing.limit_above or 'contact'})"
@@ -511,6 +542,7 @@ class _Sequencer:
                 else f"the {b.phase}'s path jumps {jump:.2f} rad ({joint}) between IK samples"
             )
         if ok:
+            self.connections[transition_key(a, b)] = TimedPath(path, timing, sustained)
             return b
         self.connect_rejections += 1
         self.last_failure, self.last_reason = None, why
@@ -1247,12 +1279,15 @@ def _result(seq: _Sequencer, initial, frames, success: bool, reason: str) -> Pla
             planner=planner_params,
             stats={**stats.to_dict(), "success": success, "reason": reason},
         )
+    keys = [transition_key(a, b) for a, b in itertools.pairwise(states)]
+    connections = {k: seq.connections[k] for k in keys if k in seq.connections}
     return PlanResult(
         plan=partial if success else None,
         success=success,
         reason=reason,
         stats=stats,
         partial=partial,
+        connections=MappingProxyType(connections),
     )
 
 

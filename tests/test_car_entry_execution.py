@@ -16,7 +16,7 @@ import pinocchio as pin
 import pytest
 from conftest import assert_whole_plan_executed
 
-from planner.connector import connect, segment_timing
+from planner.connector import connect, segment_timing, transition_key
 from planner.executor import Executor
 from planner.playback import execute_states
 from planner.robot import load_robot
@@ -36,7 +36,7 @@ def car_plan():
     cfg = SequencerConfig(connect_check=True, max_time=600.0)
     result = plan(scene, robot, config=cfg)
     assert result.success, result.reason
-    return scene, robot, cfg, result.plan.states
+    return scene, robot, cfg, result.plan.states, result.connections
 
 
 def test_every_transition_is_timed_and_does_not_jump(car_plan):
@@ -44,7 +44,7 @@ def test_every_transition_is_timed_and_does_not_jump(car_plan):
     every transition, connected again here, has a duration window and no actuated joint
     changing by more than the check's limit between consecutive IK samples (recomputed from
     the samples)."""
-    scene, robot, cfg, states = car_plan
+    scene, robot, cfg, states, _ = car_plan
     for foot in robot.feet:  # the goal: both feet on the car floor
         assert scene.candidate(states[-1].contact(foot).label).kind == "car_floor", foot
     for s in states:
@@ -60,8 +60,17 @@ def test_every_transition_is_timed_and_does_not_jump(car_plan):
 def test_talos_executes_the_whole_car_entry_in_pybullet(car_plan):
     """Issue 5's property for the car entry: every segment executes with no fall, no grasp
     lost, every contact slipping less than 2 cm, the swing limb at its target, and the
-    applied torques within the motors' instantaneous and 3 s average limits."""
-    scene, robot, _, states = car_plan
+    applied torques within the motors' instantaneous and 3 s average limits. Executed on the
+    paths and windows the check accepted (every transition of the plan that moves has one;
+    the test above connects them again independently)."""
+    scene, robot, _, states, connections = car_plan
+    pairs = list(itertools.pairwise(states))
+    unchecked = [
+        k
+        for k, (a, b) in enumerate(pairs)
+        if transition_key(a, b) not in connections and not np.array_equal(a.q, b.q)
+    ]
+    assert not unchecked, unchecked
     with Executor(robot, scene.bodies) as ex:
-        segs = execute_states(ex, robot, states, scene.bodies)
+        segs = execute_states(ex, robot, states, scene.bodies, connections=connections)
     assert_whole_plan_executed(segs, len(states))

@@ -4,10 +4,12 @@ only if the key-pose connector finds it a duration window (:func:`segment_timing
 from __future__ import annotations
 
 import numpy as np
+import pytest
 from test_connector import step_ladder_06_plan
 from test_lift_off_check import _foot_removes
 
-from planner.connector import connect, segment_timing
+from planner.connector import connect, segment_timing, transition_key
+from planner.playback import execute_states
 from planner.sequencer import SequencerConfig, _Sequencer, default_selector
 
 
@@ -64,3 +66,54 @@ def test_transitions_whose_path_jumps_are_refused():
         assert (got is not None) == accepted, seq.last_reason
         if not accepted:
             assert f"jumps {step:.2f} rad ({joint})" in seq.last_reason
+
+
+class _Recorder:
+    """Stands in for :class:`planner.executor.Executor`: keeps the trajectory it is given."""
+
+    def __init__(self):
+        self.trajectories = []
+
+    def execute(self, traj, *, slip_limit):
+        self.trajectories.append(traj)
+        raise _Stop
+
+
+class _Stop(Exception):
+    pass
+
+
+def test_accepted_transitions_are_executed_on_their_checked_path(monkeypatch):
+    """The check keeps each accepted transition's path and window (``connections``, keyed by
+    :func:`transition_key`), and :func:`execute_states` executes such a transition on that
+    path, inside that window, without connecting it again; a transition not in
+    ``connections`` is connected as before."""
+    import planner.playback as playback
+
+    scene, robot, states = step_ladder_06_plan()
+    on = _sequencer(scene, robot, connect_check=True)
+    for a, b in _foot_removes(states):
+        checked, _ = on.remove(a, b.target_limb)
+        if checked is not None:
+            break
+    else:
+        raise AssertionError("no foot remove accepted")
+    assert list(on.connections) == [transition_key(a, checked)]
+    timed = on.connections[transition_key(a, checked)]
+    assert timed.timing.feasible
+    np.testing.assert_array_equal(timed.path.q_samples[0], a.q)
+    np.testing.assert_array_equal(timed.path.q_samples[-1], checked.q)
+
+    def no_connect(*args, **kwargs):
+        raise AssertionError("connected again")
+
+    monkeypatch.setattr(playback, "connect", no_connect)
+    rec = _Recorder()
+    with pytest.raises(_Stop):
+        execute_states(rec, robot, (a, checked), scene.bodies, connections=on.connections)
+    (traj,) = rec.trajectories
+    assert timed.timing.t_min <= traj.duration <= timed.timing.t_max
+    np.testing.assert_allclose(traj.q[0], a.q, atol=1e-9)
+    np.testing.assert_allclose(traj.q[-1], checked.q, atol=1e-9)
+    with pytest.raises(AssertionError, match="connected again"):  # not among the connections
+        execute_states(rec, robot, (a, checked), scene.bodies, connections={})
