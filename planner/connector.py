@@ -746,32 +746,6 @@ def _lifted_path(
     return replace(plain, departure=dep, _spline=sp)
 
 
-def backed_out_lift(
-    robot: Robot,
-    contact: ContactState,
-    q: np.ndarray,
-    bodies: Sequence = (),
-    *,
-    distance: float = 0.05,
-    margin: float = 0.03,
-) -> ContactState | None:
-    """Where a limb released from ``contact`` goes when a body overhangs it: ``distance``
-    [m] along the contact normal from the point it backs out to (:func:`_lifted_path`'s
-    departure: the smallest shift in the contact's tangent plane from which a straight rise
-    clears every body but its support by ``margin / 2``), same orientation, world frame.
-    ``None`` when nothing overhangs the limb at ``q`` (its shapes placed as there), the plain
-    lift along the normal passes, or no departure exists within 25 cm."""
-    c = contact
-    plain = np.asarray(c.position, dtype=float) + distance * np.asarray(c.normal)
-    path = _lifted_path(
-        robot, c, plain, c.rotation, q, bodies, margin=margin, rise=distance, top=distance
-    )
-    if path.departure is None:
-        return None
-    dep = path.departure
-    return replace(c, position=_ro(plain + dep.shift * dep.direction))
-
-
 # -- whole-body path --------------------------------------------------------------------------
 def _same_pose(a: ContactState, b: ContactState, tol: float = 1e-6) -> bool:
     return bool(
@@ -1925,7 +1899,6 @@ __all__ = [
     "TimingResult",
     "TorquePeaks",
     "Trajectory",
-    "backed_out_lift",
     "build_dynamic_wrench_qp",
     "connect",
     "dynamic_wrenches",

@@ -55,7 +55,6 @@ from planner.brlv import compute_brlv
 from planner.connector import (
     LIFT_OFF_FRACTIONS,
     TimedPath,
-    backed_out_lift,
     connect,
     lift_off,
     segment_timing,
@@ -191,12 +190,6 @@ class SequencerConfig:
             joint-step test off, a 34-state plan whose one failing segment (a hand swing,
             a fall) jumped 0.76 rad; at 0.3 rad a 34-state plan (466 generated, 98
             backtracks) with one failing segment (a foot swing, a fall); at 0.5, 36 of 36.
-        back_out_lift: when the remove's lift of the released limb (``approach_distance``
-            along its contact normal) has no IK solution because a body overhangs the limb
-            (a foot under the next tread), lift it from the point it backs out to instead
-            (:func:`planner.connector.backed_out_lift`). Otherwise (the default) Algorithm 1
-            then starts with the limb on its contact and holds it there
-            (``OptimizerConfig.free_limb_hold``).
     """
 
     optimizer: OptimizerConfig = field(default_factory=lambda: OptimizerConfig(max_iterations=20))
@@ -223,7 +216,6 @@ class SequencerConfig:
     skip_failed_removes: bool = False
     connect_check: bool = False
     connect_max_joint_step: float = 0.5
-    back_out_lift: bool = False
 
 
 def sequencer_config_from_dict(data: dict) -> SequencerConfig:
@@ -501,12 +493,6 @@ class _Sequencer:
         # against the body they were touching
         lifted = replace(c, position=c.position + self.cfg.approach_distance * c.normal)
         q = self._ik(_sorted([*supports, lifted]), current.com, current.q, self.bodies)
-        if q is None and self.cfg.back_out_lift:  # a body over the limb (the next tread)
-            back = backed_out_lift(
-                self.robot, c, current.q, self.bodies, distance=self.cfg.approach_distance
-            )
-            if back is not None:
-                q = self._ik(_sorted([*supports, back]), current.com, current.q, self.bodies)
         q = current.q if q is None else q
         state = self.optimize(supports, q, current.com, "remove", limb)
         if state is None or not self.cfg.lift_off_check or self.lifts_off(current, state):
