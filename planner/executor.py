@@ -55,6 +55,20 @@ velocity motors disabled (``VELOCITY_CONTROL`` with zero force) and the torques 
   a right-hand swing holding on the left hand alone: 1 cm of CoM error asked 2.45 x the
   left wrist's limit, the arm saturated at once and the robot fell at 1.2 s; scaled, the
   swing executes). Handing the rest to the feet instead made it fall sooner (0.35 s).
+* Feet held flat (``foot_hold``): the BRLV QP puts a loaded foot's moments at its TFM limits
+  (the CoP on the edge of the ``l_x``, ``l_y`` box), and on the step ladder the box's back
+  edge is the tread's (``foot_setback`` 35 mm, heel overhanging). A sole standing on that
+  edge holds no more moment than ``f_z`` times its 35.4 mm; PyBullet's distribution gives it
+  a few % less normal force than planned, and the ankle's PD (``Kp`` 4-11 N m/rad) does not
+  resist the foot turning about the edge (step ladder at 1.0 x, ladder at 0.35 m, a one-hand
+  stance with the right foot at its 778 N, the right-hand swing from it: the foot's contacts
+  all on the edge, its pitch 9 mrad at 0.2 s, 52 at 0.7 s, 0.47 rad at 1.13 s, a fall at
+  1.52 s; the stance held 4 s fell at 3.2 s, the foot 66 mm off its tread, once the average
+  limit capped the holding arm). The leg joints therefore apply to every
+  loaded foot a moment ``K e - D w`` that turns it back flat (``e``: its tilt from the
+  contact's orientation beyond a 2 mrad deadband, ``w``: its angular velocity), with gains
+  of a critically damped loop of natural frequency ``foot_hold`` on the ankle joints' own
+  inertia, scaled by the foot's wrench bound (an unloading foot less and less).
 
 Contacts:
 
@@ -179,6 +193,10 @@ class ExecutorConfig:
             is within ``tau_max``, took trailing 3 s means (this definition) to up to 1.08
             ``tau_max`` on the G1-sized step ladder at 0.4 x (7 of 30 segments above 1.0) and
             to 1.32 on Talos' 0.6 x plan (the holding shoulder of a one-hand stance).
+        foot_hold: natural frequency [rad/s] of the loop that keeps a loaded foot flat on its
+            contact (:class:`FootHold`, module docstring; Talos: 1100 and 3000 N m/rad about
+            the sole's x and y); 0 turns it off. Needs the CoM balance (measured state).
+        foot_hold_deadband: tilt [rad] the foot hold leaves alone (:class:`FootHold`).
     """
 
     timestep: float = 1e-3
@@ -205,6 +223,8 @@ class ExecutorConfig:
     early_lift_load: float = 0.1
     sole_boxes: bool = True
     average_limit: bool = True
+    foot_hold: float = 336.0
+    foot_hold_deadband: float = 0.002
 
 
 @dataclass(frozen=True)
@@ -404,6 +424,96 @@ class ComBalance:
         big = need > 1e-9
         s = min(1.0, float(np.min(self.headroom[i][big] / need[big], initial=np.inf)))
         return (self.H[i] - self.H_hands[i]) @ f + s * hands
+
+
+class FootHold:
+    """Loaded feet held flat on their contacts through the leg joints (``ExecutorConfig.
+    foot_hold``, module docstring).
+
+    The leg's joints apply to a loaded foot the moment [N m] ``m = R (K e - D R^T w)``
+    (world axes) as ``tau = J_a^T [0; m]`` (``J_a``: the foot frame Jacobian's actuated
+    columns, at the measured configuration): ``R`` is the contact's rotation, ``e`` [rad] the
+    tilt (contact x and y; no yaw, which the feet's spinning friction holds) of the rotation
+    from the foot's measured contact frame to its contact, less a ``deadband``, and ``w``
+    [rad/s] the foot's angular velocity. Per contact axis ``K = s I omega^2`` and
+    ``D = 2 sqrt(s) I omega``: ``I`` [kg m^2] is the diagonal inertia ``M_jj`` of the most
+    distal leg joint turning the foot about that axis (the ankle: the foot's own small
+    inertia, so that the loop is stable at the physics step for any robot), ``s`` the foot's
+    planned wrench bound ``u`` (``Trajectory.wrench_bounds``): an unloading foot is held less
+    and less, a released one not at all.
+
+    Args:
+        robot: robot profile.
+        traj: the trajectory.
+        omega: natural frequency [rad/s] of the loop on the foot's own inertia.
+        M: joint-space inertia matrix (nv, nv) at the start configuration (CRBA).
+        deadband: tilt [rad] left alone: PyBullet's sole rests ~0.7 mrad off Talos' sole
+            frame, and holding that against the ground loaded the grasping arm (segment 2 of
+            the 1.0 x step-ladder plan, a right-hand grasp: the elbow's trailing 3 s mean
+            0.95 instead of 0.50 ``tau_max``, the CoM 9 mm off).
+
+    Attributes:
+        feet: ``(contact index, frame id, contact rotation, I)`` per foot contact.
+        K, D: stiffness [N m/rad] and damping [N m s/rad] per foot and contact axis (x, y,
+            z; z is zero), at ``s = 1``.
+        u: the feet's scale ``s`` per sample and contact, shape (N, k).
+    """
+
+    def __init__(
+        self,
+        robot: Robot,
+        traj: Trajectory,
+        omega: float,
+        M: np.ndarray,
+        deadband: float = 0.002,
+    ):
+        m = robot.model
+        self.model, self.data = m, m.createData()
+        self.deadband = float(deadband)
+        n, k = len(traj.times), len(traj.contacts)
+        u = np.ones((n, k)) if traj.wrench_bounds is None else np.asarray(traj.wrench_bounds)
+        self.u = np.clip(u, 0.0, 1.0)
+        data = m.createData()
+        pin.computeJointJacobians(m, data, np.asarray(traj.q[0]))
+        pin.updateFramePlacements(m, data)
+        self.feet = []
+        for kc, ct in enumerate(traj.contacts):
+            lb = robot.limb(ct.limb)
+            if lb.kind != "foot":
+                continue
+            R = np.asarray(ct.rotation)
+            J = pin.getFrameJacobian(m, data, lb.frame_id, pin.LOCAL_WORLD_ALIGNED)
+            cols = [m.joints[m.getJointId(j)].idx_v for j in lb.own_joints]
+            axes = R.T @ J[3:, cols]  # the leg joints' axes, contact frame
+            inertia = np.zeros(3)
+            for a in (0, 1):  # the most distal joint turning the foot about contact x / y
+                j = max(np.flatnonzero(np.abs(axes[a]) > 0.7), default=len(cols) - 1)
+                inertia[a] = M[cols[j], cols[j]]
+            self.feet.append((kc, lb.frame_id, R, inertia))
+        inertias = np.array([f[3] for f in self.feet]).reshape(len(self.feet), 3)
+        self.K = inertias * omega**2
+        self.D = inertias * 2.0 * omega
+
+    def torques(self, q: np.ndarray, v: np.ndarray, i: int) -> np.ndarray:
+        """Joint torques [N m] (nu,) at the measured state ``q`` (nq,), ``v`` (nv,: base twist
+        in the base's LOCAL frame, joint rates), sample ``i``."""
+        m, d = self.model, self.data
+        out = np.zeros(m.nv - 6)
+        held = [(j, f) for j, f in enumerate(self.feet) if self.u[i, f[0]] > 0]
+        if not held:
+            return out
+        pin.forwardKinematics(m, d, q, v)
+        pin.computeJointJacobians(m, d, q)
+        pin.updateFramePlacements(m, d)
+        for j, (kc, fid, R_c, _) in held:
+            s = self.u[i, kc]
+            w = pin.getFrameVelocity(m, d, fid, pin.LOCAL_WORLD_ALIGNED).angular
+            e = R_c.T @ pin.log3(R_c @ d.oMf[fid].rotation.T)  # contact axes
+            e = np.sign(e) * np.maximum(np.abs(e) - self.deadband, 0.0)
+            moment = R_c @ (s * self.K[j] * e - np.sqrt(s) * self.D[j] * (R_c.T @ w))
+            J = pin.getFrameJacobian(m, d, fid, pin.LOCAL_WORLD_ALIGNED)
+            out += J[3:, 6:].T @ moment
+        return out
 
 
 def _quat_angle(R_a: np.ndarray, R_b: np.ndarray) -> float:
@@ -646,6 +756,9 @@ class Executor:
             balance = ComBalance(
                 robot, traj, cfg.balance_omega, hands=cfg.balance_hands, headroom=headroom
             )
+        hold = None
+        if cfg.foot_hold > 0 and balance is not None:  # needs the measured state
+            hold = FootHold(robot, traj, cfg.foot_hold, M, cfg.foot_hold_deadband)
         dt = cfg.timestep
         sustained = AverageLimiter(robot.tau_max, traj.start.tau, dt)
         n_settle = round(cfg.settle / dt)
@@ -703,6 +816,8 @@ class Executor:
             tau = ff + kp * (qa_ref - qa) + kd * (dqa_ref - dqa)
             if balance is not None:
                 tau += balance.torques(q, v, near)
+            if hold is not None:
+                tau += hold.torques(q, v, near)
             tau = np.clip(tau, -tau_max, tau_max)
             tau = sustained.apply(tau, tau_max if cfg.average_limit else None)
             p.setJointMotorControlArray(
@@ -959,6 +1074,7 @@ __all__ = [
     "ExecutionReport",
     "Executor",
     "ExecutorConfig",
+    "FootHold",
     "execute",
     "write_gif",
 ]
