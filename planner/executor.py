@@ -55,8 +55,9 @@ velocity motors disabled (``VELOCITY_CONTROL`` with zero force) and the torques 
   a right-hand swing holding on the left hand alone: 1 cm of CoM error asked 2.45 x the
   left wrist's limit, the arm saturated at once and the robot fell at 1.2 s; scaled, the
   swing executes). Handing the rest to the feet instead made it fall sooner (0.35 s).
-* Feet held flat (``foot_hold``): the BRLV QP puts a loaded foot's moments at its TFM limits
-  (the CoP on the edge of the ``l_x``, ``l_y`` box), and on the step ladder the box's back
+* Feet held flat (``foot_hold``, off by default: see :class:`ExecutorConfig`): the BRLV QP
+  puts a loaded foot's moments at its TFM limits (the CoP on the edge of the ``l_x``,
+  ``l_y`` box), and on the step ladder the box's back
   edge is the tread's (``foot_setback`` 35 mm, heel overhanging). A sole standing on that
   edge holds no more moment than ``f_z`` times its 35.4 mm; PyBullet's distribution gives it
   a few % less normal force than planned, and the ankle's PD (``Kp`` 4-11 N m/rad) does not
@@ -64,7 +65,7 @@ velocity motors disabled (``VELOCITY_CONTROL`` with zero force) and the torques 
   stance with the right foot at its 778 N, the right-hand swing from it: the foot's contacts
   all on the edge, its pitch 9 mrad at 0.2 s, 52 at 0.7 s, 0.47 rad at 1.13 s, a fall at
   1.52 s; the stance held 4 s fell at 3.2 s, the foot 66 mm off its tread, once the average
-  limit capped the holding arm). The leg joints therefore apply to every
+  limit capped the holding arm). With it on, the leg joints apply to every
   loaded foot a moment ``K e - D w`` that turns it back flat (``e``: its tilt from the
   contact's orientation beyond a 2 mrad deadband, ``w``: its angular velocity), with gains
   of a critically damped loop of natural frequency ``foot_hold`` on the ankle joints' own
@@ -194,8 +195,16 @@ class ExecutorConfig:
             ``tau_max`` on the G1-sized step ladder at 0.4 x (7 of 30 segments above 1.0) and
             to 1.32 on Talos' 0.6 x plan (the holding shoulder of a one-hand stance).
         foot_hold: natural frequency [rad/s] of the loop that keeps a loaded foot flat on its
-            contact (:class:`FootHold`, module docstring; Talos: 1100 and 3000 N m/rad about
-            the sole's x and y); 0 turns it off. Needs the CoM balance (measured state).
+            contact (:class:`FootHold`, module docstring; at :data:`FOOT_HOLD_OMEGA` Talos'
+            ankles get 1100 and 3000 N m/rad about the sole's x and y); 0 (the default)
+            turns it off. Needs the CoM balance (measured state). Off by default because it
+            does not execute more of the measured plans: at 336 rad/s Talos' 0.6 x
+            step-ladder plan executes 16 of 21 segments instead of 17 (its right-foot swing
+            onto step 2 no longer falls, but a left-hand swing slips a foot 27.5 mm instead
+            of 16 and another misses its grasp), the 0.35 m plan 24 of 27 as without it
+            (segment 25 no longer falls; its holding hand drifts 25 mm), the G1 and car
+            entry plans all their segments either way; at 150 rad/s the 0.6 x plan's two
+            regressions pass and the swing onto step 2 lands 21 mm off.
         foot_hold_deadband: tilt [rad] the foot hold leaves alone (:class:`FootHold`).
     """
 
@@ -223,8 +232,12 @@ class ExecutorConfig:
     early_lift_load: float = 0.1
     sole_boxes: bool = True
     average_limit: bool = True
-    foot_hold: float = 336.0
+    foot_hold: float = 0.0
     foot_hold_deadband: float = 0.002
+
+
+FOOT_HOLD_OMEGA = 336.0
+"""[rad/s] the ``ExecutorConfig.foot_hold`` measured on Talos' one-hand stance (its test)."""
 
 
 @dataclass(frozen=True)
@@ -1069,6 +1082,7 @@ def write_gif(frames: Sequence[np.ndarray], path: str | Path, fps: float = 20.0)
 
 
 __all__ = [
+    "FOOT_HOLD_OMEGA",
     "AverageLimiter",
     "ComBalance",
     "ExecutionReport",

@@ -10,7 +10,7 @@ import numpy as np
 import pinocchio as pin
 
 from planner.connector import hold_trajectory
-from planner.executor import ExecutorConfig, FootHold, execute
+from planner.executor import FOOT_HOLD_OMEGA, ExecutorConfig, FootHold, execute
 from planner.plan_io import FORMAT, plan_from_dict
 from planner.robot import load_robot
 
@@ -46,12 +46,12 @@ def test_one_hand_stance_on_tread_edges_is_held_with_the_feet_flat():
     its tread)."""
     robot, bodies, state = one_hand_stance()
     traj = hold_trajectory(robot, state, 4.0)
-    rep = execute(robot, traj, bodies)
+    rep = execute(robot, traj, bodies, ExecutorConfig(foot_hold=FOOT_HOLD_OMEGA))
     assert rep.success and not rep.fall, rep.reason
     assert max(rep.max_slip.values()) < 0.02
     assert max(rep.max_separation.values()) < 0.005
     assert rep.peak_average_ratio <= 1.0 + 1e-9
-    free = execute(robot, traj, bodies, ExecutorConfig(foot_hold=0.0))
+    free = execute(robot, traj, bodies)  # the default: no foot hold
     assert free.fall or max(free.max_separation.values()) > 0.02, free.reason
 
 
