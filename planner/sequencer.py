@@ -509,8 +509,9 @@ class _Sequencer:
         return self._timed(current, touching), True
 
     def _timed(self, a: RobotState, b: RobotState | None) -> RobotState | None:
-        """``b`` if the transition ``a -> b`` has a duration window (``connect_check``; always
-        when off), else ``None`` with ``last_reason`` set."""
+        """``b`` if the transition ``a -> b`` has a path without joint jumps and a duration
+        window (``connect_check``; always when off), else ``None`` with ``last_reason`` set
+        (the jump is tested first: a path refused for it is not timed)."""
         if b is None or not self.cfg.connect_check:
             return b
         self.connect_checks += 1
@@ -520,13 +521,12 @@ class _Sequencer:
             ok, why = False, f"connect: {e}"
         else:
             jump, joint = path.largest_joint_step()
-            timing, sustained = segment_timing(self.robot, path)
-            ok = timing.feasible and jump <= self.cfg.connect_max_joint_step
-            why = (
-                f"no duration window for the {b.phase} ({timing.limit_above or 'contact'})"
-                if not timing.feasible
-                else f"the {b.phase}'s path jumps {jump:.2f} rad ({joint}) between IK samples"
-            )
+            ok = jump <= self.cfg.connect_max_joint_step  # the cheap test first
+            why = f"the {b.phase}'s path jumps {jump:.2f} rad ({joint}) between IK samples"
+            if ok:
+                timing, sustained = segment_timing(self.robot, path)
+                ok = timing.feasible
+                why = f"no duration window for the {b.phase} ({timing.limit_above or 'contact'})"
         if ok:
             self.connections[transition_key(a, b)] = TimedPath(path, timing, sustained)
             return b

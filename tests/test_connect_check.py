@@ -23,13 +23,15 @@ def test_transitions_without_a_duration_window_are_refused():
     duration window within the torque and contact limits (the connector's own timing,
     computed here independently of the sequencer) and others have one. With the check the
     sequencer's remove of the first kind fails, naming the missing window, and the second
-    kind is accepted unchanged; without it both are returned as planned."""
+    kind is accepted unchanged; without it both are returned as planned. (The joint-step
+    test is set out of the way: it runs first, and some of these paths also jump.)"""
     scene, robot, states = step_ladder_06_plan()
     removes = _foot_removes(states)
     timed = [segment_timing(robot, connect(robot, a, b, scene.bodies))[0] for a, b in removes]
     windows = [t.feasible for t in timed]
     assert any(windows) and not all(windows), windows
-    off, on = _sequencer(scene, robot), _sequencer(scene, robot, connect_check=True)
+    off = _sequencer(scene, robot)
+    on = _sequencer(scene, robot, connect_check=True, connect_max_joint_step=10.0)
     for (a, b), ok in zip(removes, windows, strict=True):
         free, _ = off.remove(a, b.target_limb)
         np.testing.assert_allclose(free.q, b.q, atol=1e-9)  # the plan's remove, recomputed
