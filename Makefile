@@ -18,9 +18,10 @@ setup: $(STAMP)
 demo: $(STAMP)
 	$(BIN)/brlv-balance --out out/balance
 
-## the test suite
+## the test suite, one worker per core (pytest-xdist; files kept whole on one worker, so the
+## plans a test file's fixtures cache are computed once); `.venv/bin/pytest -q` runs it serially
 test: $(STAMP)
-	$(BIN)/pytest -q
+	$(BIN)/pytest -q -n auto --dist loadfile
 
 ## the slow tests: the long fuzz run of the env (1,000 random actions per id; ~15 min) and
 ## Talos' whole car entry planned with the connect check and executed in PyBullet (~6 min)
