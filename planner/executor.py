@@ -486,7 +486,7 @@ class FootHold:
         n, k = len(traj.times), len(traj.contacts)
         u = np.ones((n, k)) if traj.wrench_bounds is None else np.asarray(traj.wrench_bounds)
         self.u = np.clip(u, 0.0, 1.0)
-        data = m.createData()
+        data = self.data  # at the start configuration here; at the measured state in torques
         pin.computeJointJacobians(m, data, np.asarray(traj.q[0]))
         pin.updateFramePlacements(m, data)
         self.feet = []
