@@ -45,7 +45,7 @@ from planner.connector import (
     time_trajectory,
     transition_key,
 )
-from planner.exceptions import PlannerError
+from planner.exceptions import InvalidInput, PlannerError
 from planner.executor import ExecutionReport, Executor
 from planner.robot import Robot
 from planner.state import RobotState
@@ -124,11 +124,21 @@ def execute_segment(
             shorter) [-].
         timed: this transition already connected and timed with the connector's defaults
             (:class:`~planner.connector.TimedPath`, the sequencer's ``connect_check``):
-            used instead of connecting and timing it again; ignored with
-            ``connect_options``.
+            used instead of connecting and timing it again. It cannot be combined with
+            ``connect_options`` (its path was made without them).
+
+    Raises:
+        InvalidInput: both ``timed`` and ``connect_options`` are given.
     """
+    if timed is not None and connect_options:
+        raise InvalidInput(
+            "connect_options",
+            dict(connect_options),
+            "a stored connection (timed) was made with the connector's defaults; pass one or "
+            "the other",
+        )
     planned = (float(a.brlv_max), float(b.brlv_max))
-    if timed is not None and not connect_options:
+    if timed is not None:
         path, timing, sustained = timed.path, timed.timing, timed.sustained
     else:
         try:
@@ -176,7 +186,17 @@ def execute_states(
 ) -> tuple[SegmentResult, ...]:
     """:func:`execute_segment` on every consecutive pair of ``states``; a transition found in
     ``connections`` (:attr:`planner.sequencer.PlanResult.connections`, keyed by
-    :func:`~planner.connector.transition_key`) is executed on its stored path and window."""
+    :func:`~planner.connector.transition_key`) is executed on its stored path and window.
+
+    Raises:
+        InvalidInput: ``connections`` and ``connect_options`` are both given.
+    """
+    if connections and kwargs.get("connect_options"):
+        raise InvalidInput(
+            "connect_options",
+            dict(kwargs["connect_options"]),
+            "the stored connections were made with the connector's defaults; pass one or the other",
+        )
     out = []
     connections = connections or {}
     for a, b in itertools.pairwise(states):

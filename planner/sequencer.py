@@ -534,6 +534,22 @@ class _Sequencer:
         self.last_failure, self.last_reason = None, why
         return None
 
+    def prune_connections(self, frames: Sequence[_Frame]) -> None:
+        """Drop the stored paths of transitions no frame of ``frames`` holds any more
+        (states dropped by backtracking), so that ``connections`` stays bounded by the live
+        frames' transitions (each path holds its IK samples and timing: a 0.35 m step-ladder
+        search with the check accepted 221 transitions, most of them later backtracked)."""
+        if not self.connections:
+            return
+        live = set()
+        for f in frames:
+            chain = [f.before, f.remove, f.reach, f.suspend]
+            for a, b in itertools.pairwise(chain):
+                if a is not None and b is not None:
+                    live.add(transition_key(a, b))
+        for k in [k for k in self.connections if k not in live]:
+            del self.connections[k]
+
     def lifts_off(self, current: RobotState, remove: RobotState) -> bool:
         """Has the limb released from ``current`` to ``remove`` a static lift-off posture on
         the line between their horizontal CoMs (``SequencerConfig.lift_off_check``)? The
@@ -1073,6 +1089,7 @@ class PlannerSession:
     def _finish(self, success: bool, reason: str) -> None:
         self._done, self._success, self._reason = True, success, reason
         self._pending = None
+        self._seq.prune_connections(self._live_frames())
 
     def _guarded(self, fn) -> None:
         try:
@@ -1151,9 +1168,16 @@ class PlannerSession:
                 frame.remove, frame.limb, frame.load, _excluded(frame), len(frames)
             )
             if self._open(frame):
+                seq.prune_connections(self._live_frames())
                 return
             failure = frame.failure
         self._finish(False, f"backtracking exhausted ({self._limb}: {seq.last_reason})")
+
+    def _live_frames(self) -> list[_Frame]:
+        """The frames whose states a result can still hold: the committed ones, the pending
+        decision and the deepest partial plan."""
+        pending = [self._pending] if self._pending is not None else []
+        return [*self._frames, *pending, *self._seq.deepest]
 
     def snapshot(self) -> PlanResult:
         """The committed plan as it stands now (also while the search runs), as a result.

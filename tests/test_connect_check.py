@@ -3,6 +3,8 @@ only if the key-pose connector finds it a duration window (:func:`segment_timing
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 import pytest
 from test_connector import step_ladder_06_plan
@@ -10,7 +12,9 @@ from test_lift_off_check import _foot_removes
 
 from planner.connector import connect, segment_timing, transition_key
 from planner.playback import execute_states
-from planner.sequencer import SequencerConfig, _Sequencer, default_selector
+from planner.robot import load_robot
+from planner.sequencer import PlannerSession, SequencerConfig, _Sequencer, default_selector
+from scenes import make_scene
 
 
 def _sequencer(scene, robot, **config) -> _Sequencer:
@@ -119,3 +123,69 @@ def test_accepted_transitions_are_executed_on_their_checked_path(monkeypatch):
     np.testing.assert_allclose(traj.q[-1], checked.q, atol=1e-9)
     with pytest.raises(AssertionError, match="connected again"):  # not among the connections
         execute_states(rec, robot, (a, checked), scene.bodies, connections={})
+
+
+class _AnyPath:
+    """Stands in for a connected path: no joint jumps."""
+
+    def largest_joint_step(self):
+        return 0.0, "none"
+
+
+class _AnyWindow:
+    feasible = True
+    limit_above = None
+
+
+def test_backtracked_transitions_do_not_keep_their_paths(monkeypatch):
+    """The stored paths (``_Sequencer.connections``) are pruned on backtrack: after a search
+    with backtracks, every stored transition is one of the live frames' (committed, pending
+    or deepest), fewer are stored than were accepted, and the plan's transitions are all
+    there. (The connector is replaced by one accepting every transition, so the search is
+    the unchecked one: 0.6 x step ladder, 4 backtracks.)"""
+    import planner.sequencer as sequencer
+
+    monkeypatch.setattr(sequencer, "connect", lambda *a, **k: _AnyPath())
+    monkeypatch.setattr(sequencer, "segment_timing", lambda *a, **k: (_AnyWindow(), False))
+    scene = make_scene("step_ladder")
+    robot = load_robot("talos", 0.6)
+    cfg = SequencerConfig(max_backtracks=50, lift_off_check=False, connect_check=True)
+    session = PlannerSession(scene, robot, config=cfg)
+    res = session.run()
+    assert res.success, res.reason
+    seq = session._seq
+    assert res.stats.backtracks > 0
+    accepted = seq.connect_checks - seq.connect_rejections
+    assert seq.connect_rejections == 0
+    live = set()
+    for f in session._live_frames():
+        chain = [s for s in (f.before, f.remove, f.reach, f.suspend) if s is not None]
+        live |= {transition_key(a, b) for a, b in itertools.pairwise(chain)}
+    assert set(seq.connections) <= live
+    assert len(seq.connections) < accepted
+    states = res.plan.states
+    for a, b in itertools.pairwise(states):
+        key = transition_key(a, b)
+        unchecked = np.array_equal(a.q, b.q)  # a relabelled state: nothing to connect
+        assert key in res.connections or unchecked, (a.phase, b.phase, b.target_limb)
+        if key in res.connections:
+            assert isinstance(res.connections[key].path, _AnyPath)
+
+
+def test_stored_connections_and_connect_options_are_not_mixed():
+    """A stored connection was made with the connector's defaults: asking to execute it
+    with other ``connect_options`` is an error naming them, not a silent choice."""
+    from planner.connector import TimedPath
+    from planner.exceptions import InvalidInput
+    from planner.playback import execute_segment
+
+    scene = make_scene("step_ladder")
+    robot = load_robot("talos", 0.6)
+    timed = TimedPath(_AnyPath(), _AnyWindow(), False)
+    opts = {"approach_distance": 0.1}
+    with pytest.raises(InvalidInput, match="connect_options"):
+        execute_segment(_Recorder(), robot, None, None, scene.bodies, timed=timed,
+                        connect_options=opts)  # fmt: skip
+    with pytest.raises(InvalidInput, match="approach_distance"):
+        execute_states(_Recorder(), robot, (), scene.bodies, connections={"k": timed},
+                       connect_options=opts)  # fmt: skip
