@@ -70,6 +70,23 @@ velocity motors disabled (``VELOCITY_CONTROL`` with zero force) and the torques 
   contact's orientation beyond a 2 mrad deadband, ``w``: its angular velocity), with gains
   of a critically damped loop of natural frequency ``foot_hold`` on the ankle joints' own
   inertia, scaled by the foot's wrench bound (an unloading foot less and less).
+* Released feet held in place (``release_hold``): a foot that the motion releases (its
+  planned wrench bound ``u`` going from > 0 to 0) is pulled back to its contact in the
+  contact plane by its leg, ``f = (1 - u) P (K (p_c - p) - D v)``, a loop of natural
+  frequency ``release_hold`` on the foot's operational-space inertia, so that the hold
+  grows as the friction that holds the foot fades. Joint-space tracking alone keeps the
+  foot where the leg's joint angles put it relative to the base, not where the plan puts it
+  in the world: on the step ladder at 1.0 x (ladder at 0.35 m, segment 9) the left foot
+  leaving the floor, its planned CoP on the contact box's heel corner, carried 60-80 % of its
+  planned normal force, rolled onto its sole's corner (0.12 rad) and slid 24 mm over its
+  last 0.2 s of load (< 46 N, ``mu`` 0.3), while the base tilted 22 mrad as the load went to
+  the arms. The leg is nearly straight (knee 2.5 mrad) with the pelvis pitched 0.8 rad over
+  the thigh, so the hip yaw (``Kp`` 135 N m/rad, lagging its reference by 15-20 mrad) turns
+  the foot about an axis ~0.7 m away: of the foot's 27 mm sideways at 3.6 s (first-order
+  split, measured vs planned angles), 14 mm are the hip yaw's, 11 the ankle roll's (the
+  rolled foot) and 6 the base pose's. Neither keeping the foot flat (``foot_hold`` at 336
+  rad/s: 27.5 mm) nor ``foot_servo``'s joint-target correction on the releasing leg (30.6
+  mm: it asks the weak ankle and hip yaw for it) holds it. Held at 100 rad/s: 4.3 mm.
 
 Contacts:
 
@@ -206,6 +223,14 @@ class ExecutorConfig:
             entry plans all their segments either way; at 150 rad/s the 0.6 x plan's two
             regressions pass and the swing onto step 2 lands 21 mm off.
         foot_hold_deadband: tilt [rad] the foot hold leaves alone (:class:`FootHold`).
+        release_hold: natural frequency [rad/s] of the loop that keeps a foot released in
+            the motion at its planned place in the contact plane while it unloads
+            (:class:`ReleaseHold`, module docstring; at 100 rad/s Talos' left foot on the
+            floor gets 17 and 8.5 kN/m along the sole's x and y); 0 turns it off. Needs the
+            CoM balance (measured state). At 100 rad/s Talos' 0.35 m step-ladder plan at
+            1.0 x executes 25 of its 27 segments instead of 24 (segment 9; the other foot
+            releases slip 1.4 and 5.3 mm instead of 1.4 and 6.1), the 0.6 x plan 17 of 21
+            as without it.
     """
 
     timestep: float = 1e-3
@@ -234,6 +259,7 @@ class ExecutorConfig:
     average_limit: bool = True
     foot_hold: float = 0.0
     foot_hold_deadband: float = 0.002
+    release_hold: float = 100.0
 
 
 FOOT_HOLD_OMEGA = 336.0
@@ -529,6 +555,76 @@ class FootHold:
         return out
 
 
+class ReleaseHold:
+    """Feet released in the motion held at their planned place in the contact plane as they
+    unload, through the leg joints (``ExecutorConfig.release_hold``).
+
+    The leg applies to a releasing foot the force [N] ``f = (1 - u) P (K (p_c - p) - D v)``
+    (world axes) as ``tau = J_a^T [f; 0]`` (``J_a``: the contact frame Jacobian's actuated
+    columns at the measured configuration): ``p`` [m] and ``v`` [m/s] the measured position
+    and velocity of the foot's contact frame, ``p_c`` the contact's position, ``P`` the
+    projection on the contact plane and ``u`` the foot's planned wrench bound
+    (``Trajectory.wrench_bounds``) until the release (``u = 0``), when the hold ends. ``K``
+    and ``D`` are those of a critically damped loop of natural frequency ``omega`` on the
+    foot's operational-space inertia in the contact plane (the leg's own joints, at the
+    start configuration): ``K = Lambda omega^2``, ``D = 2 Lambda omega``.
+
+    Args:
+        robot: robot profile.
+        traj: the trajectory; its foot contacts loaded at its start and free at its end
+            (``u`` from > 0 to 0) are held.
+        omega: natural frequency [rad/s].
+        M: joint-space inertia matrix (nv, nv) at the start configuration (CRBA).
+
+    Attributes:
+        feet: ``(contact index, frame id, contact position, P, K, D)`` per released foot.
+        u: planned wrench bounds, shape (N, k).
+    """
+
+    def __init__(self, robot: Robot, traj: Trajectory, omega: float, M: np.ndarray):
+        m = robot.model
+        self.model, self.data = m, m.createData()
+        self.feet = []
+        self.u = np.zeros((len(traj.times), len(traj.contacts)))
+        if traj.wrench_bounds is None:
+            return
+        self.u = np.clip(np.asarray(traj.wrench_bounds), 0.0, 1.0)
+        data = self.data
+        pin.computeJointJacobians(m, data, np.asarray(traj.q[0]))
+        pin.updateFramePlacements(m, data)
+        for kc, ct in enumerate(traj.contacts):
+            lb = robot.limb(ct.limb)
+            if lb.kind != "foot" or not self.u[0, kc] > 0 >= self.u[-1, kc]:
+                continue
+            cols = [m.joints[m.getJointId(j)].idx_v for j in lb.own_joints]
+            R = np.asarray(ct.rotation)
+            J = pin.getFrameJacobian(m, data, lb.frame_id, pin.LOCAL_WORLD_ALIGNED)
+            Jt = R[:, :2].T @ J[:3, cols]  # contact x, y
+            lam = np.linalg.inv(Jt @ np.linalg.solve(M[np.ix_(cols, cols)], Jt.T))
+            K = R[:, :2] @ (lam * omega**2) @ R[:, :2].T  # world axes, in the contact plane
+            D = R[:, :2] @ (lam * 2.0 * omega) @ R[:, :2].T
+            P = np.eye(3) - np.outer(ct.normal, ct.normal)
+            self.feet.append((kc, lb.frame_id, np.asarray(ct.position), P, K, D))
+
+    def torques(self, q: np.ndarray, v: np.ndarray, i: int) -> np.ndarray:
+        """Joint torques [N m] (nu,) at the measured state ``q`` (nq,), ``v`` (nv,: base twist
+        in the base's LOCAL frame, joint rates), sample ``i``."""
+        m, d = self.model, self.data
+        out = np.zeros(m.nv - 6)
+        held = [f for f in self.feet if self.u[i, f[0]] > 0]
+        if not held:
+            return out
+        pin.forwardKinematics(m, d, q, v)
+        pin.computeJointJacobians(m, d, q)
+        pin.updateFramePlacements(m, d)
+        for kc, fid, p_c, P, K, D in held:
+            vel = pin.getFrameVelocity(m, d, fid, pin.LOCAL_WORLD_ALIGNED).linear
+            f = (1.0 - self.u[i, kc]) * P @ (K @ (p_c - d.oMf[fid].translation) - D @ vel)
+            J = pin.getFrameJacobian(m, d, fid, pin.LOCAL_WORLD_ALIGNED)
+            out += J[:3, 6:].T @ f
+        return out
+
+
 def _quat_angle(R_a: np.ndarray, R_b: np.ndarray) -> float:
     return float(np.linalg.norm(pin.log3(R_a.T @ R_b)))
 
@@ -772,6 +868,9 @@ class Executor:
         hold = None
         if cfg.foot_hold > 0 and balance is not None:  # needs the measured state
             hold = FootHold(robot, traj, cfg.foot_hold, M, cfg.foot_hold_deadband)
+        release = None
+        if cfg.release_hold > 0 and balance is not None:  # needs the measured state
+            release = ReleaseHold(robot, traj, cfg.release_hold, M)
         dt = cfg.timestep
         sustained = AverageLimiter(robot.tau_max, traj.start.tau, dt)
         n_settle = round(cfg.settle / dt)
@@ -831,6 +930,8 @@ class Executor:
                 tau += balance.torques(q, v, near)
             if hold is not None:
                 tau += hold.torques(q, v, near)
+            if release is not None:
+                tau += release.torques(q, v, near)
             tau = np.clip(tau, -tau_max, tau_max)
             tau = sustained.apply(tau, tau_max if cfg.average_limit else None)
             p.setJointMotorControlArray(
@@ -1089,6 +1190,7 @@ __all__ = [
     "Executor",
     "ExecutorConfig",
     "FootHold",
+    "ReleaseHold",
     "execute",
     "write_gif",
 ]
