@@ -55,21 +55,32 @@ velocity motors disabled (``VELOCITY_CONTROL`` with zero force) and the torques 
   a right-hand swing holding on the left hand alone: 1 cm of CoM error asked 2.45 x the
   left wrist's limit, the arm saturated at once and the robot fell at 1.2 s; scaled, the
   swing executes). Handing the rest to the feet instead made it fall sooner (0.35 s).
-* Feet held flat (``foot_hold``, off by default: see :class:`ExecutorConfig`): the BRLV QP
-  puts a loaded foot's moments at its TFM limits (the CoP on the edge of the ``l_x``,
-  ``l_y`` box), and on the step ladder the box's back
-  edge is the tread's (``foot_setback`` 35 mm, heel overhanging). A sole standing on that
-  edge holds no more moment than ``f_z`` times its 35.4 mm; PyBullet's distribution gives it
-  a few % less normal force than planned, and the ankle's PD (``Kp`` 4-11 N m/rad) does not
-  resist the foot turning about the edge (step ladder at 1.0 x, ladder at 0.35 m, a one-hand
-  stance with the right foot at its 778 N, the right-hand swing from it: the foot's contacts
-  all on the edge, its pitch 9 mrad at 0.2 s, 52 at 0.7 s, 0.47 rad at 1.13 s, a fall at
-  1.52 s; the stance held 4 s fell at 3.2 s, the foot 66 mm off its tread, once the average
-  limit capped the holding arm). With it on, the leg joints apply to every
-  loaded foot a moment ``K e - D w`` that turns it back flat (``e``: its tilt from the
-  contact's orientation beyond a 2 mrad deadband, ``w``: its angular velocity), with gains
-  of a critically damped loop of natural frequency ``foot_hold`` on the ankle joints' own
-  inertia, scaled by the foot's wrench bound (an unloading foot less and less).
+* Feet held flat (``foot_hold``, :class:`FootHold`): the BRLV QP puts a loaded foot's
+  moments at its TFM limits (the CoP on the edge of the ``l_x``, ``l_y`` box), and on the
+  step ladder the box's back edge is the tread's (``foot_setback`` 35 mm, heel
+  overhanging). A sole standing on that edge rests on it as on a hinge: nothing but the
+  ankle's PD (``Kp`` 4-11 N m/rad) sets its pitch, and the ankle does not resist the foot
+  turning about the edge (step ladder at 1.0 x, ladder at 0.35 m, a one-hand stance with the
+  right foot at its 778 N, the right-hand swing from it: from 0.1 s all the foot's PyBullet
+  contact points on the edge line, 34 mm behind the sole frame, the toe 3 mm up; its pitch
+  9 mrad at 0.2 s, 52 at 0.7 s, 0.47 rad at 1.13 s, a fall at 1.52 s; the stance held 4 s
+  fell at 3.2 s, the foot 66 mm off its tread, once the average limit capped the holding
+  arm). Clipping the ankle torques to the moment that the foot's reported contact forces
+  can react within the box does not help: the commanded ankle pitch torque (-33.6 N m at
+  0.1 s) is within that range (-35.1 N m at a 2 mm CoP margin) and the swing falls at 1.53 s.
+  The ankle joints therefore apply to every loaded foot a moment ``K e - D w`` that turns it
+  back flat (``e``: its tilt from the contact's orientation beyond a 2 mrad deadband, ``w``:
+  its angular velocity), with gains of a critically damped loop of natural frequency
+  ``foot_hold`` on their own inertia, scaled by the foot's wrench bound (an unloading foot
+  less and less). The ankles alone: the same moment through all the leg's joints
+  (``J_a^T [0; m]``, a moment between the pelvis and the foot, at 336 rad/s) loads the
+  upper body: in that swing the holding hand drifted 25.5 mm (2.9 mm through the ankles),
+  and on the 0.6 x plan a left-hand swing slipped a foot 27.5 mm and another missed its
+  grasp (through the ankles at 150 rad/s: 16.8 mm and made; 16.1 mm and made without a
+  hold). The swing still misses its grasp (39 mm at 150 rad/s, 43 at 336): at 336 rad/s,
+  from 2.25 s the holding shoulder (``arm_left_3_joint``, planned at 0.996 ``tau_max``) is
+  at its 3 s average limit, the base sags 35-44 mm back and 30 mm sideways and the reaching
+  hand stays as far from its path; without the average limit the swing executes.
 * Released feet held in place (``release_hold``): a foot that the motion releases (its
   planned wrench bound ``u`` going from > 0 to 0) is pulled back to its contact in the
   contact plane by its leg, ``f = (1 - u) P (K (p_c - p) - D v)``, a loop of natural
@@ -85,8 +96,9 @@ velocity motors disabled (``VELOCITY_CONTROL`` with zero force) and the torques 
   the foot about an axis ~0.7 m away: of the foot's 27 mm sideways at 3.6 s (first-order
   split, measured vs planned angles), 14 mm are the hip yaw's, 11 the ankle roll's (the
   rolled foot) and 6 the base pose's. Neither keeping the foot flat (``foot_hold`` at 336
-  rad/s: 27.5 mm) nor ``foot_servo``'s joint-target correction on the releasing leg (30.6
-  mm: it asks the weak ankle and hip yaw for it) holds it. Held at 100 rad/s: 4.3 mm.
+  rad/s through all the leg's joints: 27.5 mm) nor ``foot_servo``'s joint-target correction
+  on the releasing leg (30.6 mm: it asks the weak ankle and hip yaw for it) holds it. Held
+  at 100 rad/s: 4.3 mm.
 
 Contacts:
 
@@ -146,6 +158,9 @@ from planner.contact import ContactState
 from planner.exceptions import InvalidInput
 from planner.pybullet_world import Camera, PyBulletWorld
 from planner.robot import Robot
+
+FOOT_HOLD_OMEGA = 150.0
+"""[rad/s] the default ``ExecutorConfig.foot_hold`` (measured on Talos' step-ladder plans)."""
 
 
 @dataclass(frozen=True)
@@ -211,17 +226,16 @@ class ExecutorConfig:
             is within ``tau_max``, took trailing 3 s means (this definition) to up to 1.08
             ``tau_max`` on the G1-sized step ladder at 0.4 x (7 of 30 segments above 1.0) and
             to 1.32 on Talos' 0.6 x plan (the holding shoulder of a one-hand stance).
-        foot_hold: natural frequency [rad/s] of the loop that keeps a loaded foot flat on its
-            contact (:class:`FootHold`, module docstring; at :data:`FOOT_HOLD_OMEGA` Talos'
-            ankles get 1100 and 3000 N m/rad about the sole's x and y); 0 (the default)
-            turns it off. Needs the CoM balance (measured state). Off by default because it
-            does not execute more of the measured plans: at 336 rad/s Talos' 0.6 x
-            step-ladder plan executes 16 of 21 segments instead of 17 (its right-foot swing
-            onto step 2 no longer falls, but a left-hand swing slips a foot 27.5 mm instead
-            of 16 and another misses its grasp), the 0.35 m plan 24 of 27 as without it
-            (segment 25 no longer falls; its holding hand drifts 25 mm), the G1 and car
-            entry plans all their segments either way; at 150 rad/s the 0.6 x plan's two
-            regressions pass and the swing onto step 2 lands 21 mm off.
+        foot_hold: natural frequency [rad/s] of the loop through which a loaded foot's
+            ankle keeps it flat on its contact (:class:`FootHold`, module docstring; at the
+            default :data:`FOOT_HOLD_OMEGA` Talos' ankles get 220 and 590 N m/rad about the
+            sole's x and y); 0 turns it off. Needs the CoM balance (measured state). At
+            150 rad/s Talos' 0.6 x step-ladder plan executes 18 of 21 segments instead of
+            17 (its right-foot swing onto step 2, which fell at 0.94 s, lands 1.4 mm off;
+            the left-hand swing 4 slips 16.8 mm instead of 16.1), the 0.35 m plan at 1.0 x
+            25 of 27 as without it (its segment 25 no longer falls, but misses its grasp by
+            39 mm: the holding shoulder at its 3 s average limit, the base sags 35 mm).
+            At 336 rad/s segment 4 of the 0.6 x plan slips 24 mm.
         foot_hold_deadband: tilt [rad] the foot hold leaves alone (:class:`FootHold`).
         release_hold: natural frequency [rad/s] of the loop that keeps a foot released in
             the motion at its planned place in the contact plane while it unloads
@@ -257,13 +271,9 @@ class ExecutorConfig:
     early_lift_load: float = 0.1
     sole_boxes: bool = True
     average_limit: bool = True
-    foot_hold: float = 0.0
+    foot_hold: float = FOOT_HOLD_OMEGA
     foot_hold_deadband: float = 0.002
     release_hold: float = 100.0
-
-
-FOOT_HOLD_OMEGA = 336.0
-"""[rad/s] the ``ExecutorConfig.foot_hold`` measured on Talos' one-hand stance (its test)."""
 
 
 @dataclass(frozen=True)
@@ -466,12 +476,14 @@ class ComBalance:
 
 
 class FootHold:
-    """Loaded feet held flat on their contacts through the leg joints (``ExecutorConfig.
-    foot_hold``, module docstring).
+    """Loaded feet held flat on their contacts by their ankles (``ExecutorConfig.foot_hold``,
+    module docstring).
 
-    The leg's joints apply to a loaded foot the moment [N m] ``m = R (K e - D R^T w)``
-    (world axes) as ``tau = J_a^T [0; m]`` (``J_a``: the foot frame Jacobian's actuated
-    columns, at the measured configuration): ``R`` is the contact's rotation, ``e`` [rad] the
+    A loaded foot's ankle joints (the most distal leg joints turning it about its contact's
+    x and y axes) apply to it the moment [N m] ``m = R (K e - D R^T w)`` (world axes), each
+    joint its part about its own axis ``z_a`` (world, at the measured configuration):
+    ``tau_a = z_a . m``, the foot frame Jacobian's angular columns of those joints times
+    ``m``. ``R`` is the contact's rotation, ``e`` [rad] the
     tilt (contact x and y; no yaw, which the feet's spinning friction holds) of the rotation
     from the foot's measured contact frame to its contact, less a ``deadband``, and ``w``
     [rad/s] the foot's angular velocity. Per contact axis ``K = s I omega^2`` and
@@ -492,7 +504,8 @@ class FootHold:
             0.95 instead of 0.50 ``tau_max``, the CoM 9 mm off).
 
     Attributes:
-        feet: ``(contact index, frame id, contact rotation, I)`` per foot contact.
+        feet: ``(contact index, frame id, contact rotation, I, ankle)`` per foot contact,
+            ``ankle`` the velocity indices of its ankle joints about contact x and y.
         K, D: stiffness [N m/rad] and damping [N m s/rad] per foot and contact axis (x, y,
             z; z is zero), at ``s = 1``.
         u: the feet's scale ``s`` per sample and contact, shape (N, k).
@@ -525,10 +538,12 @@ class FootHold:
             cols = [m.joints[m.getJointId(j)].idx_v for j in lb.own_joints]
             axes = R.T @ J[3:, cols]  # the leg joints' axes, contact frame
             inertia = np.zeros(3)
+            ankle = []
             for a in (0, 1):  # the most distal joint turning the foot about contact x / y
                 j = max(np.flatnonzero(np.abs(axes[a]) > 0.7), default=len(cols) - 1)
                 inertia[a] = M[cols[j], cols[j]]
-            self.feet.append((kc, lb.frame_id, R, inertia))
+                ankle.append(cols[j])
+            self.feet.append((kc, lb.frame_id, R, inertia, np.array(ankle)))
         inertias = np.array([f[3] for f in self.feet]).reshape(len(self.feet), 3)
         self.K = inertias * omega**2
         self.D = inertias * 2.0 * omega
@@ -544,14 +559,14 @@ class FootHold:
         pin.forwardKinematics(m, d, q, v)
         pin.computeJointJacobians(m, d, q)
         pin.updateFramePlacements(m, d)
-        for j, (kc, fid, R_c, _) in held:
+        for j, (kc, fid, R_c, _, ankle) in held:
             s = self.u[i, kc]
             w = pin.getFrameVelocity(m, d, fid, pin.LOCAL_WORLD_ALIGNED).angular
             e = R_c.T @ pin.log3(R_c @ d.oMf[fid].rotation.T)  # contact axes
             e = np.sign(e) * np.maximum(np.abs(e) - self.deadband, 0.0)
             moment = R_c @ (s * self.K[j] * e - np.sqrt(s) * self.D[j] * (R_c.T @ w))
             J = pin.getFrameJacobian(m, d, fid, pin.LOCAL_WORLD_ALIGNED)
-            out += J[3:, 6:].T @ moment
+            out[ankle - 6] += J[3:, ankle].T @ moment  # the ankle joints' axes . m
         return out
 
 
