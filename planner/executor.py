@@ -77,10 +77,12 @@ velocity motors disabled (``VELOCITY_CONTROL`` with zero force) and the torques 
   upper body: in that swing the holding hand drifted 25.5 mm (2.9 mm through the ankles),
   and on the 0.6 x plan a left-hand swing slipped a foot 27.5 mm and another missed its
   grasp (through the ankles at 150 rad/s: 16.8 mm and made; 16.1 mm and made without a
-  hold). The swing still misses its grasp (39 mm at 150 rad/s, 43 at 336): at 336 rad/s,
+  hold). The swing then missed its grasp (39 mm at 150 rad/s, 43 at 336): at 336 rad/s,
   from 2.25 s the holding shoulder (``arm_left_3_joint``, planned at 0.996 ``tau_max``) is
-  at its 3 s average limit, the base sags 35-44 mm back and 30 mm sideways and the reaching
-  hand stays as far from its path; without the average limit the swing executes.
+  at its 3 s average limit, the base sags 35-44 mm back and 30 mm sideways, and the hand
+  servo's correction, made from the planned joint angles, took back only part of it
+  (without the average limit the swing executed); with the servo's integral action
+  (``ExecutorConfig.hand_servo_integral_time``) the grasp is made.
 * Released feet held in place (``release_hold``): a foot that the motion releases (its
   planned wrench bound ``u`` going from > 0 to 0) is pulled back to its contact in the
   contact plane by its leg, ``f = (1 - u) P (K (p_c - p) - D v)``, a loop of natural
@@ -198,11 +200,24 @@ class ExecutorConfig:
             hand pose in the world rather than only its joint angles: each step the arm's
             joint targets get the damped least-squares correction ``J^T (J J^T + l I)^-1 e``
             of the 6-D error ``e`` [m, rad] (world) between the planned contact frame at
-            ``t`` and the one at the measured configuration (floating base included), until
-            the grasp is made. Without it the base's drift moved the hand: on the 0.6 x
-            step-ladder plan a swing ended 43 mm from its rail with the base 2 cm off and
-            tilted 0.06 rad. Needs the CoM balance (``balance_omega > 0``: measured state).
+            ``t`` and the one at the measured configuration (floating base included), and
+            its integral (``hand_servo_integral_time``), until the grasp is made. Without it
+            the base's drift moved the hand: on the 0.6 x step-ladder plan a swing ended
+            43 mm from its rail with the base 2 cm off and tilted 0.06 rad. Needs the CoM
+            balance (``balance_omega > 0``: measured state).
         hand_servo_damping: ``l`` [m^2] of ``hand_servo`` and ``foot_servo``.
+        hand_servo_integral_time: time constant ``T`` [s] of the integral action of
+            ``hand_servo`` (not ``foot_servo``'s): the joint targets get the step's correction
+            ``dq_k`` plus ``dt / T`` times the sum of the earlier ones; 0: none. The
+            correction alone is made from the planned joint angles, so once the limb
+            follows it only half the error remains (``dq = J^+ (e_0 - J dq)``, ``e_0`` the
+            error that the base's drift causes): on Talos' 0.35 m step-ladder plan at 1.0 x
+            (segment 25, a right-hand swing on a one-hand stance) the holding shoulder at its
+            3 s average limit let the base sag 35 mm back and 30 mm sideways, the arm
+            tracked its corrected targets within a few mrad and the hand ended 40 mm from
+            its rail (``grasp_slip`` 30 mm); with it (0.5 s) the grasp is made. On
+            ``foot_servo`` it made the G1's right-foot swing onto step 2 (G1-sized step
+            ladder, 0.4 x) land 36 mm from its foothold instead of 11.
         foot_servo: the same correction for a swinging foot's leg, until the end of the
             motion (its landing). Without it, on the G1-sized step ladder at 0.4 x, the right
             foot's swing onto step 2 (6.1 s) landed 21 mm from its foothold, the executor's
@@ -233,9 +248,10 @@ class ExecutorConfig:
             150 rad/s Talos' 0.6 x step-ladder plan executes 18 of 21 segments instead of
             17 (its right-foot swing onto step 2, which fell at 0.94 s, lands 1.4 mm off;
             the left-hand swing 4 slips 16.8 mm instead of 16.1), the 0.35 m plan at 1.0 x
-            25 of 27 as without it (its segment 25 no longer falls, but misses its grasp by
-            39 mm: the holding shoulder at its 3 s average limit, the base sags 35 mm).
-            At 336 rad/s segment 4 of the 0.6 x plan slips 24 mm.
+            25 of 27 as without it (its segment 25 no longer falls, but without
+            ``hand_servo_integral_time`` misses its grasp by 39 mm: the holding shoulder at its
+            3 s average limit, the base sags 35 mm). At 336 rad/s segment 4 of the 0.6 x
+            plan slips 24 mm.
         foot_hold_deadband: tilt [rad] the foot hold leaves alone (:class:`FootHold`).
         release_hold: natural frequency [rad/s] of the loop that keeps a foot released in
             the motion at its planned place in the contact plane while it unloads
@@ -274,6 +290,7 @@ class ExecutorConfig:
     foot_hold: float = FOOT_HOLD_OMEGA
     foot_hold_deadband: float = 0.002
     release_hold: float = 100.0
+    hand_servo_integral_time: float = 0.5
 
 
 @dataclass(frozen=True)
@@ -1140,7 +1157,9 @@ class AverageLimiter:
 
 class _SwingServo:
     """Joint-target corrections that keep a swinging limb on its planned world pose, through
-    the limb's own joints (``ExecutorConfig.hand_servo``, ``foot_servo``)."""
+    the limb's own joints (``ExecutorConfig.hand_servo``, ``foot_servo``); a hand's with
+    integral action (``ExecutorConfig.hand_servo_integral_time``; :attr:`integral` [rad],
+    the limb's joints)."""
 
     def __init__(self, robot: Robot, traj: Trajectory, cfg: ExecutorConfig):
         m = robot.model
@@ -1151,6 +1170,9 @@ class _SwingServo:
         self.cols = np.array([m.joints[j].idx_v for j in own])  # velocity indices
         self.n = robot.nu  # the actuated vector: velocity coordinates 6.. (as kp, tau_max)
         self.damping = float(cfg.hand_servo_damping)
+        T = cfg.hand_servo_integral_time if lb.kind == "hand" else 0.0
+        self.rate = cfg.timestep / T if T > 0 else 0.0  # integral gain per physics step
+        self.integral = np.zeros(len(self.cols))
         ref = m.createData()
         self.targets = []
         for qk in traj.q:  # the planned contact frame at every sample [m], world
@@ -1169,7 +1191,9 @@ class _SwingServo:
         J = pin.getFrameJacobian(m, d, self.fid, pin.LOCAL_WORLD_ALIGNED)[:, self.cols]
         dq = J.T @ np.linalg.solve(J @ J.T + self.damping * np.eye(6), e)
         out = np.zeros(self.n)
-        out[self.cols - 6] = dq
+        out[self.cols - 6] = dq + self.integral
+        if self.rate > 0:
+            self.integral = self.integral + self.rate * dq
         return out
 
 
