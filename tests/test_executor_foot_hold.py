@@ -2,17 +2,15 @@
 
 from __future__ import annotations
 
-import json
 from functools import cache
 from pathlib import Path
 
 import numpy as np
 import pinocchio as pin
+from state_files import talos_states
 
 from planner.connector import hold_trajectory
 from planner.executor import FOOT_HOLD_OMEGA, Executor, ExecutorConfig, FootHold
-from planner.plan_io import FORMAT, plan_from_dict
-from planner.robot import load_robot
 
 #: Key pose 25 of the step-ladder plan at torque scale 1.0 with the ladder at 0.35 m
 #: (``brlv-plan --scene step_ladder --torque-scale 1.0 --scene-param base_distance=0.35
@@ -26,14 +24,7 @@ STANCE_FILE = Path(__file__).parent / "data" / "step_ladder_one_hand_stance.json
 def one_hand_stance():
     from scenes import make_scene
 
-    robot = load_robot("talos", torque_scale=1.0)
-    d = {
-        "format": FORMAT,
-        "robot": {"name": "talos", "torque_scale": 1.0, "joint_names": list(robot.joint_names)},
-        "scene": {"bodies": []},
-        "states": [json.loads(STANCE_FILE.read_text())],
-    }
-    state = plan_from_dict(d).states[0]
+    robot, (state,) = talos_states(STANCE_FILE.name)
     return robot, make_scene("step_ladder", base_distance=0.35).bodies, state
 
 

@@ -4,17 +4,15 @@
 from __future__ import annotations
 
 import dataclasses
-import json
 from functools import cache
 from pathlib import Path
 
 import numpy as np
 import pinocchio as pin
+from state_files import talos_states
 
 from planner.connector import connect, hold_trajectory, time_trajectory
 from planner.executor import ExecutorConfig, ReleaseHold, execute
-from planner.plan_io import FORMAT, plan_from_dict
-from planner.robot import load_robot
 
 #: Key poses 9 and 10 of the step-ladder plan at torque scale 1.0 with the ladder at 0.35 m
 #: (``brlv-plan --scene step_ladder --torque-scale 1.0 --scene-param base_distance=0.35``):
@@ -27,14 +25,7 @@ RELEASE_FILE = Path(__file__).parent / "data" / "step_ladder_left_foot_release.j
 def left_foot_release():
     from scenes import make_scene
 
-    robot = load_robot("talos", torque_scale=1.0)
-    d = {
-        "format": FORMAT,
-        "robot": {"name": "talos", "torque_scale": 1.0, "joint_names": list(robot.joint_names)},
-        "scene": {"bodies": []},
-        "states": json.loads(RELEASE_FILE.read_text()),
-    }
-    a, b = plan_from_dict(d).states
+    robot, (a, b) = talos_states(RELEASE_FILE.name)
     return robot, make_scene("step_ladder", base_distance=0.35).bodies, a, b
 
 

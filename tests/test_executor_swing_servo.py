@@ -2,16 +2,14 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from types import SimpleNamespace
 
 import numpy as np
 import pinocchio as pin
+from state_files import talos_states
 
 from planner.executor import ExecutorConfig, _SwingServo
-from planner.plan_io import FORMAT, plan_from_dict
-from planner.robot import load_robot
 
 #: the step ladder's one-hand stance (``tests/test_executor_foot_hold.py``), the key pose of
 #: the right-hand swing that the servo's integral action made executable
@@ -19,14 +17,8 @@ STANCE_FILE = Path(__file__).parent / "data" / "step_ladder_one_hand_stance.json
 
 
 def _stance():
-    robot = load_robot("talos", torque_scale=1.0)
-    d = {
-        "format": FORMAT,
-        "robot": {"name": "talos", "torque_scale": 1.0, "joint_names": list(robot.joint_names)},
-        "scene": {"bodies": []},
-        "states": [json.loads(STANCE_FILE.read_text())],
-    }
-    return robot, plan_from_dict(d).states[0]
+    robot, (state,) = talos_states(STANCE_FILE.name)
+    return robot, state
 
 
 def _hand_error(hand_servo_integral_time: float, steps: int = 5000) -> tuple[float, float]:
