@@ -7,7 +7,9 @@ remove, reach, suspend; the same hand-built sequence as ``tests/test_connector.p
   :func:`~planner.connector.time_trajectory` (61 samples, dynamic wrench QP per sample), the
   :func:`~planner.connector.timing_window` search and the window found;
 * PyBullet: real-time factor while executing each transition (1 kHz, torque control) at a
-  feasible duration, and the cost of one 320 x 240 TinyRenderer frame;
+  feasible duration, with the executor's defaults and without its feet holds and the hand
+  servo's integral action (``RTF off``, same run), and the cost of one 320 x 240
+  TinyRenderer frame;
 * the step ladder's planned start state (0.15 m base distance, torque scale 1.0: both feet,
   hands free) held for 3 s, with the executor's CoM impedance and without it (joint PD
   only: the robot tips, see :mod:`planner.executor`).
@@ -33,6 +35,10 @@ from planner.executor import Executor, ExecutorConfig
 from planner.robot import load_robot
 from planner.sequencer import PlannerSession, SequencerConfig
 from scenes.generators import make_scene
+
+HOLDS_OFF = ExecutorConfig(foot_hold=0.0, release_hold=0.0, hand_servo_integral_time=0.0)
+"""The executor without :class:`~planner.executor.FootHold`, :class:`~planner.executor.
+ReleaseHold` and the hand servo's integral action (the tenth session's defaults)."""
 
 
 def bench_stand() -> None:
@@ -60,10 +66,14 @@ def main() -> None:
     header = (
         f"{'transition':<18}{'connect [s]':>12}{'time_traj [ms]':>15}{'timing [s]':>11}"
         f"{'window [s]':>16}{'binds below/above':>24}{'T exec [s]':>11}{'RTF':>6}{'ok':>4}"
+        f"{'RTF off':>9}"
     )
     print(header)
     print("-" * len(header))
-    with Executor(robot, scene.bodies, ExecutorConfig()) as ex:
+    # the same executions without the executor's feet holds and the hand servo's integral
+    # (their per-step kinematics), in the same run: the cost of those defaults
+    off = Executor(robot, scene.bodies, HOLDS_OFF)
+    with Executor(robot, scene.bodies, ExecutorConfig()) as ex, off:
         for a, b in itertools.pairwise(states):
             t = time.perf_counter()
             path = connect(robot, a, b, scene.bodies)
@@ -81,11 +91,13 @@ def main() -> None:
                 window = "none"
             tr = time_trajectory(robot, path, T, dt=0.01)
             rep = ex.execute(tr)
+            rep_off = off.execute(tr)
             print(
                 f"{a.phase + '->' + b.phase:<18}{t_connect:>12.3f}{t_traj * 1e3:>15.1f}"
                 f"{timing.time:>11.2f}{window:>16}"
                 f"{timing.limit_below + '/' + timing.limit_above:>24}{T:>11.2f}"
                 f"{rep.real_time_factor:>6.2f}{'yes' if rep.success else 'no':>4}"
+                f"{rep_off.real_time_factor:>9.2f}"
             )
         frames = []
         for _ in range(10):
