@@ -130,13 +130,8 @@ def execute_segment(
     Raises:
         InvalidInput: both ``timed`` and ``connect_options`` are given.
     """
-    if timed is not None and connect_options:
-        raise InvalidInput(
-            "connect_options",
-            dict(connect_options),
-            "a stored connection (timed) was made with the connector's defaults; pass one or "
-            "the other",
-        )
+    if timed is not None:
+        _no_connect_options(connect_options)  # before reading the states
     planned = (float(a.brlv_max), float(b.brlv_max))
     if timed is not None:
         path, timing, sustained = timed.path, timed.timing, timed.sustained
@@ -159,6 +154,20 @@ def execute_segment(
         a.phase, b.phase, b.target_limb, window, duration, ok, reason, planned, report, path,
         timing,
     )  # fmt: skip
+
+
+def _no_connect_options(connect_options: Mapping | None) -> None:
+    """Stored connections were made with the connector's defaults: no ``connect_options``.
+
+    Raises:
+        InvalidInput: ``connect_options`` is not empty.
+    """
+    if connect_options:
+        raise InvalidInput(
+            "connect_options",
+            dict(connect_options),
+            "a stored connection was made with the connector's defaults; pass one or the other",
+        )
 
 
 def _no_window(timing: TimingResult) -> str:
@@ -191,12 +200,8 @@ def execute_states(
     Raises:
         InvalidInput: ``connections`` and ``connect_options`` are both given.
     """
-    if connections and kwargs.get("connect_options"):
-        raise InvalidInput(
-            "connect_options",
-            dict(kwargs["connect_options"]),
-            "the stored connections were made with the connector's defaults; pass one or the other",
-        )
+    if connections:  # before executing anything, not at the first stored transition
+        _no_connect_options(kwargs.get("connect_options"))
     out = []
     connections = connections or {}
     for a, b in itertools.pairwise(states):
