@@ -40,6 +40,7 @@ listed in :attr:`CollisionChecker.self_pairs_skipped`).
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable, Mapping, Sequence
 from functools import cache
 from types import MappingProxyType
@@ -272,6 +273,11 @@ class NearbyPairs(NamedTuple):
     n: np.ndarray  # unit normal from a to b, world, (A, 3)
 
 
+_ONES3 = np.ones(3)
+_ROTATION_ENTRIES = np.ones((4, 4))  # 1 on the rotation block of a flattened 4 x 4 placement
+_ROTATION_ENTRIES[3] = _ROTATION_ENTRIES[:, 3] = 0.0
+_ROTATION_ENTRIES = _ROTATION_ENTRIES.ravel()
+
 _NEXT = np.array([1, 2, 0])  # column i -> i + 1 (mod 3)
 _PREV = np.array([2, 0, 1])  # column i -> i - 1 (mod 3)
 
@@ -333,6 +339,10 @@ class CollisionChecker:
         self._pair_ga = np.concatenate([env_a, sp[:, 0]]).astype(int)
         self._pair_gb = np.concatenate([env_b + n_s, sp[:, 1]]).astype(int)
         self._n_env = n_s * n_b
+        self._pair_ga_list, self._pair_gb_list = self._pair_ga.tolist(), self._pair_gb.tolist()
+        # per flat pair: the body index or second shape index (NearbyPairs.b), is_self
+        self._pair_other = np.concatenate([env_b, sp[:, 1]]).astype(int)
+        self._pair_self = np.arange(len(self._pair_ga)) >= self._n_env
         radii = np.concatenate([self.shapes.radii, self._brad])  # per geometry [m]
         # self pair gap = centre distance - _self_pad [m], centre distances from a Gram matrix
         self._self_pad = radii[sp[:, 0]] + radii[sp[:, 1]] + CENTRE_SLACK  # (P,)
@@ -362,16 +372,18 @@ class CollisionChecker:
         )
         self._frame_joints = self._frame_joints.tolist()
         self._centres_h = np.vstack([self.shapes.centres.T, np.ones(n_s)])
-        # centre s, axis i = row 3 * (joint of s) + i, column s of (3 J, 4) @ (4, S)
-        rows = 3 * self._frame_of_shape[:, None] + np.arange(3)[None]
+        # centre s, axis i = row 4 * (joint of s) + i, column s of (4 J, 4) @ (4, S)
+        rows = 4 * self._frame_of_shape[:, None] + np.arange(3)[None]
         self._centre_flat = rows * n_s + np.arange(n_s)[:, None]  # (S, 3)
+        # |R - R0|_2 * radius = |R - R0|_F * _turn_radii (the turn part of the motion bound)
+        self._turn_radii = self.shapes.radii / math.sqrt(2.0)
         self._data = self.model.createData()
         self.work_data = self.model.createData()
         # temporal coherence: lower bounds [m] on every pair's distance, kept valid by
         # subtracting how far each shape may have moved since the previous call
         self._lb = np.full(len(self._pair_ga), -np.inf)
         self._motion = np.zeros(n_s + n_b)  # per geometry [m]; bodies do not move
-        # (centres, rotations, key) of the last call's configuration (key: see nearby)
+        # (centres, joint placements, key) of the last call's configuration (key: see nearby)
         self._prev: tuple[np.ndarray, np.ndarray, object] | None = None
         self._unrefreshed = np.inf  # [m] most any shape moved since the gaps were computed
         self.gjk_calls = 0
@@ -423,15 +435,16 @@ class CollisionChecker:
         return out
 
     def _joint_frames(self, data) -> tuple[np.ndarray, np.ndarray]:
-        """Rotations (J, 3, 3) of the joints carrying shapes and bounding-sphere centres [m]
-        (S, 3) of the shapes, world frame (``data.oMi`` read once, as a list: half the cost of
-        indexing; the centres from one product of every joint with every centre)."""
+        """Placements (J, 4, 4) (homogeneous matrices) of the joints carrying shapes and
+        bounding-sphere centres [m] (S, 3) of the shapes, world frame (``data.oMi`` read once,
+        as a list: half the cost of indexing; the centres from one product of every joint
+        with every centre)."""
         oMi = data.oMi.tolist()
         H = np.array([oMi[j].homogeneous for j in self._frame_joints])  # (J, 4, 4)
-        c = (H[:, :3].reshape(-1, 4) @ self._centres_h).take(self._centre_flat)
-        return H[:, :3, :3], c
+        c = (H.reshape(-1, 4) @ self._centres_h).take(self._centre_flat)
+        return H, c
 
-    def _update_bounds(self, c: np.ndarray, R: np.ndarray, key: object = None) -> None:
+    def _update_bounds(self, c: np.ndarray, H: np.ndarray, key: object = None) -> None:
         """Lower the distance bounds by the largest motion of each shape since the last call.
 
         A point within ``radius`` of a shape's bounding centre moves by at most
@@ -442,22 +455,27 @@ class CollisionChecker:
 
         Args:
             c: bounding-sphere centres [m], world, (S, 3).
-            R: rotations of the joints carrying shapes (:meth:`_joint_frames`), world,
-                (J, 3, 3).
+            H: placements of the joints carrying shapes (:meth:`_joint_frames`), world,
+                (J, 4, 4).
             key: the configuration's key (:meth:`nearby`), kept with the poses.
         """
         if self._prev is not None:
-            c0, R0, _ = self._prev
-            dR = R - R0
-            turn = np.sqrt(0.5 * np.einsum("jik,jik->j", dR, dR)).take(self._frame_of_shape)
+            c0, H0, _ = self._prev
+            dH = H - H0
+            dH *= dH
             dc = c - c0
-            motion = self._motion
-            n_s = len(c)
-            motion[:n_s] = np.sqrt(np.einsum("ij,ij->i", dc, dc)) + turn * self.shapes.radii
-            motion[:n_s] += 1e-9
+            dc *= dc
+            motion = self._motion  # bodies: 0
+            shapes = motion[: len(c)]
+            np.sqrt(dc @ _ONES3, out=shapes)  # |delta centre|
+            # |R - R0|_F from the squared differences of the rotation blocks
+            turn = np.sqrt(dH.reshape(-1, 16) @ _ROTATION_ENTRIES).take(self._frame_of_shape)
+            turn *= self._turn_radii
+            turn += 1e-9
+            shapes += turn
             self._lb -= motion.take(self._pair_ga) + motion.take(self._pair_gb)
-            self._unrefreshed += float(motion.max())
-        self._prev = (c, R, key)
+            self._unrefreshed += float(shapes.max())
+        self._prev = (c, H, key)
 
     def bounds(self) -> tuple:
         """A copy of the distance lower bounds and of the shape poses they hold at (the
@@ -502,12 +520,13 @@ class CollisionChecker:
         if key is not None and prev is not None and prev[2] == key:
             c = prev[0]
         else:
-            R, c = self._joint_frames(data)
-            self._update_bounds(c, R, key)
+            H, c = self._joint_frames(data)
+            self._update_bounds(c, H, key)
         checked = self._checked(ignore_limbs, self_collision)
         lb = self._lb
         if not gaps or self._unrefreshed < GAP_REFRESH:
-            idx = np.flatnonzero((lb < activation) & checked)
+            idx = np.flatnonzero(lb < activation)
+            idx = idx[checked.take(idx)]  # fewer elements than lb < activation & checked
             if not gaps or len(idx) <= SMALLEST_WITHOUT_GAPS:
                 return idx
         self._unrefreshed = 0.0
@@ -546,25 +565,23 @@ class CollisionChecker:
         if not len(idx):
             return np.inf
         lb = self._lb
-        order = idx[np.argsort(lb[idx], kind="stable")]
+        bounds = lb[idx]
+        by_bound = np.argsort(bounds, kind="stable")
         pin.updateGeometryPlacements(self.model, data, self._geom_model, self._geom_data)
         geoms, oMg = self._geoms, self._geom_data.oMg.tolist()
         distance, req, res = coal.distance, self._req, self._res
-        best = np.inf
-        for k, bound, i, j in zip(
-            order.tolist(),
-            lb[order].tolist(),
-            self._pair_ga[order].tolist(),
-            self._pair_gb[order].tolist(),
-            strict=True,
-        ):
+        ga, gb = self._pair_ga_list, self._pair_gb_list
+        best, calls = np.inf, 0
+        for k, bound in zip(idx[by_bound].tolist(), bounds[by_bound].tolist(), strict=True):
             if bound >= best:
                 break
             res.clear()
+            i, j = ga[k], gb[k]
             d = distance(geoms[i], oMg[i], geoms[j], oMg[j], req, res)
-            self.gjk_calls += 1
+            calls += 1
             lb[k] = d
             best = min(best, d)
+        self.gjk_calls += calls
         return best if best < activation else np.inf
 
     def nearby(
@@ -592,37 +609,51 @@ class CollisionChecker:
             Shape and body (or second shape) indices, signed distances [m], witness points
             [m] and unit normals from ``a`` to ``b``, world frame.
         """
-        s = self.shapes
         idx = self._candidates(data, ignore_limbs, activation, self_collision, key=key)
-        lb = self._lb
         n_pairs = len(idx)
-        ga, gb = self._pair_ga[idx], self._pair_gb[idx]
         if n_pairs:
             pin.updateGeometryPlacements(self.model, data, self._geom_model, self._geom_data)
         dist, kept, p1, p2, n = [], [], [], [], []
         geoms, oMg = self._geoms, self._geom_data.oMg.tolist()
         distance, req, res = coal.distance, self._req, self._res
-        for k, (i, j) in enumerate(zip(ga.tolist(), gb.tolist(), strict=True)):
-            res.clear()
+        # bound once: Boost.Python builds a new bound method (or array view) at every lookup;
+        # res.normal is a view into res, which is reused, hence copied
+        clear, point1, point2, copy_normal = (
+            res.clear,
+            res.getNearestPoint1,  # copies
+            res.getNearestPoint2,
+            res.normal.copy,
+        )
+        add_dist, add_kept, add_p1, add_p2, add_n = (
+            dist.append,
+            kept.append,
+            p1.append,
+            p2.append,
+            n.append,
+        )
+        ga, gb = self._pair_ga_list, self._pair_gb_list
+        for k in idx.tolist():
+            clear()
+            i, j = ga[k], gb[k]
             d = distance(geoms[i], oMg[i], geoms[j], oMg[j], req, res)
-            dist.append(d)
+            add_dist(d)
             if d < activation:
-                kept.append(k)
-                p1.append(res.getNearestPoint1())  # a copy
-                p2.append(res.getNearestPoint2())
-                n.append(res.normal.copy())  # a view into res, which is reused
+                add_kept(k)
+                add_p1(point1())
+                add_p2(point2())
+                add_n(copy_normal())
         self.gjk_calls += n_pairs
         dist = np.array(dist, dtype=float)
-        lb[idx] = dist
+        self._lb[idx] = dist
         witness = np.array(p1 + p2 + n).reshape(3, len(kept), 3)  # one conversion
+        if len(kept) < n_pairs:
+            dist = dist[dist < activation]
         kept = np.array(kept, dtype=int)
-        is_self = idx[kept] >= self._n_env
-        b = gb[kept]
         return NearbyPairs(
-            ga[kept],
-            np.where(is_self, b, b - len(s.shapes)),
-            is_self,
-            dist[kept],
+            self._pair_ga.take(kept),
+            self._pair_other.take(kept),
+            self._pair_self.take(kept),
+            dist,
             witness[0],
             witness[1],
             witness[2],
@@ -710,17 +741,45 @@ class CollisionChecker:
         J = data.J
         Jv, Jw = J[:3], J[3:]
         support = self._shape_support
-        G = (f.n @ Jv - _cross(f.n, f.p1) @ Jw) * support[a]
+        n = f.n
+        n_pairs = len(a)
         n_self = int(np.count_nonzero(is_self))
-        if n_self:
-            s = is_self
-            G[s] -= (f.n[s] @ Jv - _cross(f.n[s], f.p2[s]) @ Jw) * support[b[s]]
-        m = np.where(is_self, self_margin, margin) if n_self else np.full(len(a), margin)
+        k = n_pairs - n_self  # nearby lists the self pairs last: rows k: (slices, no masks)
+        if n_self and not is_self[k:].all():
+            return self._constraint_rows_masked(data, f, margin, self_margin, gain, hold_inside)
+        if n_self:  # both cross products at once: the same elementwise products
+            cross = _cross(np.concatenate((n, n[k:])), np.concatenate((f.p1, f.p2[k:])))
+            G = (n @ Jv - cross[:n_pairs] @ Jw) * support.take(a, axis=0)
+            ns = n[k:]
+            G[k:] -= (ns @ Jv - cross[n_pairs:] @ Jw) * support.take(b[k:], axis=0)
+            m = np.full(n_pairs, margin, dtype=float)
+            m[k:] = self_margin
+        else:
+            G = (n @ Jv - _cross(n, f.p1) @ Jw) * support.take(a, axis=0)
+            m = np.full(n_pairs, margin)
+        pinned = self._pinned(hold_inside)
+        if pinned is not None:
+            hold = pinned.take(a)
+            if n_self:
+                hold[k:] |= pinned.take(b[k:])
+            m = np.where(hold, np.minimum(m, np.maximum(dist, 0.0)), m)
+        h = gain * (dist - m)
+        return G, h
+
+    def _constraint_rows_masked(self, data, f, margin, self_margin, gain, hold_inside):
+        """:meth:`constraint_rows` for pairs whose self pairs are not all last."""
+        a, b, is_self, dist = f.a, f.b, f.is_self, f.dist
+        J = data.J
+        Jv, Jw = J[:3], J[3:]
+        support = self._shape_support
+        G = (f.n @ Jv - _cross(f.n, f.p1) @ Jw) * support[a]
+        s = is_self
+        G[s] -= (f.n[s] @ Jv - _cross(f.n[s], f.p2[s]) @ Jw) * support[b[s]]
+        m = np.where(is_self, self_margin, margin)
         pinned = self._pinned(hold_inside)
         if pinned is not None:
             hold = pinned[a]
-            if n_self:
-                hold |= is_self & pinned[np.where(is_self, b, 0)]
+            hold |= is_self & pinned[np.where(is_self, b, 0)]
             m = np.where(hold, np.minimum(m, np.maximum(dist, 0.0)), m)
         h = gain * (dist - m)
         return G, h

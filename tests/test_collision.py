@@ -272,6 +272,34 @@ def test_constraint_rows_equal_point_jacobians(talos):
             np.testing.assert_allclose(row, expect, rtol=0, atol=1e-12)
 
 
+def test_constraint_rows_with_self_pairs_last_equal_the_masked_rows_bit_for_bit(talos):
+    """constraint_rows on nearby()'s pairs (self pairs last: rows sliced) equals the rows
+    built with boolean masks bit for bit, held-inside limbs and margins included; pairs in
+    another order (self pairs not last) give the same rows, permuted."""
+    checker = CollisionChecker(talos, _bodies())
+    m = talos.model
+    d = m.createData()
+    rng = np.random.default_rng(2)
+    held = ("right_hand", "left_foot")
+    kinds = set()
+    for seed in range(6):
+        q = _perturbed(talos, seed, 0.5)
+        pin.computeJointJacobians(m, d, q)
+        f = checker.nearby(d, activation=0.2)
+        kinds |= {bool(s) for s in f.is_self}
+        for hold in ((), held):
+            G, h = checker.constraint_rows(d, f, 0.005, 0.002, 0.8, hold)
+            G0, h0 = checker._constraint_rows_masked(d, f, 0.005, 0.002, 0.8, hold)
+            assert np.array_equal(G, G0) and np.array_equal(h, h0), (seed, hold)
+            perm = rng.permutation(len(f.a))
+            Gp, hp = checker.constraint_rows(
+                d, type(f)(*(x[perm] for x in f)), 0.005, 0.002, 0.8, hold
+            )
+            np.testing.assert_allclose(Gp, G[perm], rtol=0, atol=1e-15)
+            np.testing.assert_allclose(hp, h[perm], rtol=0, atol=1e-15)
+    assert kinds == {False, True}
+
+
 def test_fast_pairs_with_ignored_limbs_and_no_self_pairs_equal_plain_calls(talos):
     """With ignored limbs and without self pairs, pairs() keeps the order (environment
     pairs shape-major, then self pairs) and the distances of plain coal.distance calls, the
