@@ -645,7 +645,8 @@ class CollisionChecker:
         self.gjk_calls += n_pairs
         dist = np.array(dist, dtype=float)
         self._lb[idx] = dist
-        witness = np.array(p1 + p2 + n).reshape(3, len(kept), 3)  # one conversion
+        # one conversion (concatenate: faster than np.array's shape discovery)
+        witness = (np.concatenate(p1 + p2 + n) if kept else np.empty(0)).reshape(3, -1, 3)
         if len(kept) < n_pairs:
             dist = dist[dist < activation]
         kept = np.array(kept, dtype=int)

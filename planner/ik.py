@@ -606,6 +606,7 @@ def solve_ik(
         (damping, posture_weight),
     )
     fa = free[6:]  # free actuated velocity indices
+    w_col = w_rows[:, None]
     A = np.zeros((rows, nv))
     b = np.zeros(rows)
     q_ref = robot.q_reference
@@ -710,7 +711,7 @@ def solve_ik(
             if it == 0 and task_key:
                 _keep_tasks(checker, q, task_key, all_targets, A, n_task, b, pos_err, rot_err, com)
         # QP on the free coordinates
-        Wa = A[:, free] * w_rows[:, None]
+        Wa = A[:, free] * w_col
         wb = b * w_rows
         P = Wa.T @ Wa
         P.ravel()[:: len(free) + 1] += reg  # the diagonal (ravel: a view, P is contiguous)
@@ -728,7 +729,7 @@ def solve_ik(
             if lin is None:
                 lin = _linearisation(checker, d, q, activation, ignore, self_collision)
             G, h = _rows(checker, d, lin, margin, collision_gain, pinned)
-            G = G[:, free]
+            G = G[:, free]  # a copy: daqp takes writable arrays
         else:
             G, h = np.zeros((0, len(free))), np.zeros(0)
         x, method = _solve_step(P, g, G, h, lb, ub, solver)
