@@ -364,6 +364,13 @@ class CollisionChecker:
         # (x of every body, then y, then z)
         self._body_axes = self._body_rot.transpose(1, 2, 0).reshape(3, -1)
         self._body_offset = np.einsum("bj,bjk->kb", self._bpos, self._body_rot).ravel()
+        # the same columns: half sizes, the cylinders' x and y columns and radii, and the
+        # (3 B, B) sum of each body's x, y and z columns
+        self._body_half_flat = self._body_half.T.ravel()
+        self._cyl_x = np.flatnonzero(self._body_cyl)
+        self._cyl_y = self._cyl_x + n_b
+        self._cyl_radius = self._body_half[self._cyl_x, 0]
+        self._sum_axes = np.tile(np.eye(n_b), (3, 1))
         self._env_pad = self.shapes.radii[:, None] + CENTRE_SLACK  # (S, 1)
         self._gap = np.empty(len(self._pair_ga))  # scratch, flat pairs
         # joints carrying shapes, and each shape's bounding centre, homogeneous, (4, S)
@@ -497,16 +504,17 @@ class CollisionChecker:
         component: numpy's reductions over an axis of 3 cost more than the rest)."""
         n_b = len(self.bodies)
         local = c @ self._body_axes - self._body_offset  # (S, 3 B): x of every body, y, z
-        x, y, z = local[:, :n_b], local[:, n_b : 2 * n_b], local[:, 2 * n_b :]
-        hx, hy, hz = self._body_half.T
-        qx, qy, qz = np.abs(x) - hx, np.abs(y) - hy, np.abs(z) - hz
-        if self._body_cyl.any():  # (radial, -inf, axial) excess for the cylinders
-            cyl = self._body_cyl
-            qx = np.where(cyl, np.sqrt(x * x + y * y) - hx, qx)
-            qy = np.where(cyl, -np.inf, qy)
-        ox, oy, oz = np.maximum(qx, 0.0), np.maximum(qy, 0.0), np.maximum(qz, 0.0)
-        inside = np.minimum(np.maximum(np.maximum(qx, qy), qz), 0.0)
-        return np.sqrt(ox * ox + oy * oy + oz * oz) + inside
+        q = np.abs(local)
+        q -= self._body_half_flat  # excess over the half sizes, columns as local
+        cx, cy = self._cyl_x, self._cyl_y
+        if len(cx):  # (radial, -inf, axial) excess for the cylinders
+            x, y = local[:, cx], local[:, cy]
+            q[:, cx] = np.sqrt(x * x + y * y) - self._cyl_radius
+            q[:, cy] = -np.inf
+        inside = np.minimum(q.reshape(len(c), 3, n_b).max(axis=1), 0.0)
+        np.maximum(q, 0.0, out=q)
+        q *= q
+        return np.sqrt(q @ self._sum_axes) + inside  # outside: norm of the positive excess
 
     def _candidates(
         self, data, ignore_limbs, activation, self_collision, gaps: bool = True, key=None
