@@ -746,8 +746,9 @@ def solve_ik(
     errors = {c.limb: (float(pos_err[k]), float(rot_err[k])) for k, c in enumerate(contacts)}
     if converged or not check_collisions:
         min_clear = clearance  # computed at this very q by the last linearisation
-    else:
-        min_clear = checker.min_clearance(q, ignore, self_collision, activation).value
+    else:  # checker.min_clearance(q, ...).value, without witness points: fewer GJK calls
+        pin.forwardKinematics(m, d, q)
+        min_clear = checker.smallest_distance(d, ignore, activation, self_collision, q.tobytes())
     if converged and min_clear < -clearance_tol:
         converged = False
         message = f"contacts reached but clearance {min_clear:.4f} m < -{clearance_tol} m"

@@ -197,6 +197,28 @@ def test_failure_raises_with_the_last_configuration():
     assert "left_foot.position" in info.value.errors
 
 
+def test_clearance_of_an_unconverged_solve_is_the_checkers_min_clearance():
+    """An IK that stops short (iteration cap, stall) reports the smallest distance of its
+    last configuration exactly as CollisionChecker.min_clearance computes it (contacting
+    limbs' distal shapes left out against the bodies they touch)."""
+    from planner.ik import _touched_bodies, collision_checker
+
+    robot, contacts, com, free = _arm_reach()
+    m = robot.model
+    d = m.createData()
+    pin.forwardKinematics(m, d, free.q)
+    elbow = d.oMi[m.getJointId("arm_right_4_joint")].translation
+    bodies = (Box([0.08, 0.08, 0.08], elbow + np.array([0.0, -0.06, 0.0]), name="obstacle"),)
+    far_com = com + np.array([2.0, 0.0, 0.0])  # beyond the feet: stalls
+    for target, q0, cap in ((com, robot.q_reference, 2), (far_com, free.q, 40), (com, free.q, 1)):
+        result = solve_ik(robot, contacts, target, q0, bodies, max_iterations=cap)
+        assert not result.converged, result.message
+        checker = CollisionChecker(robot, bodies)
+        ignore = _touched_bodies(collision_checker(robot, bodies), tuple(contacts), 0.01)
+        expect = checker.min_clearance(result.q, ignore, True, 0.05).value
+        assert result.min_clearance == expect, (result.message, result.min_clearance, expect)
+
+
 def test_a_set_back_sole_touches_the_rung_under_its_cop_region():
     """_touched_bodies samples the CoP region: a sole centred 5 cm behind a rung (the rung
     under the ball of the foot, l_x 5 cm) touches it; 8 cm behind it does not."""
