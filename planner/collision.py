@@ -826,7 +826,7 @@ class CollisionChecker:
         n_pairs = len(a)
         n_self = int(np.count_nonzero(is_self))
         k = n_pairs - n_self  # nearby lists the self pairs last: rows k: (slices, no masks)
-        if n_self and not is_self[k:].all():
+        if n_self and np.count_nonzero(is_self[k:]) < n_self:
             return self._constraint_rows_masked(data, f, margin, self_margin, gain, hold_inside)
         if n_self:  # both cross products at once: the same elementwise products
             cross = _cross(np.concatenate((n, n[k:])), np.concatenate((f.p1, f.p2[k:])))

@@ -465,12 +465,13 @@ def _solve_step(P, g, G, h, lb, ub, solver):
                 )
         except Exception:
             x = None
-        if x is None or not np.isfinite(x).all():
+        # count_nonzero: the any/all tests without ndarray.any's Python-level wrapper
+        if x is None or np.count_nonzero(np.isfinite(x)) < len(x):
             continue
         tol = 1e-6
-        if ((x < lb - tol) | (x > ub + tol)).any():
+        if np.count_nonzero((x < lb - tol) | (x > ub + tol)):
             continue
-        if len(hh) and (G @ x > hh + tol * (1 + np.abs(hh))).any():
+        if len(hh) and np.count_nonzero(G @ x > hh + tol * (1 + np.abs(hh))):
             continue
         return np.minimum(np.maximum(x, lb), ub), tag  # = np.clip, without its overhead
     x = np.linalg.solve(P, -g)
@@ -662,9 +663,11 @@ def solve_ik(
             A[rows - n_grav :] = w_tau[:, None] * dg_dq[grav]
             b[rows - n_grav :] = -w_tau * g_q[grav]
             grav_res = float(np.linalg.norm(b[rows - n_grav :]))
-        score = max(  # max(e) / tol = max(e / tol): the rounded division is monotonic
-            float(pos_err.max(initial=0.0)) / position_tol,
-            float(rot_err.max(initial=0.0)) / rotation_tol,
+        # max(e) / tol = max(e / tol): the rounded division is monotonic; the errors are
+        # finite norms (>= 0), whose largest Python's max finds as numpy's does
+        score = max(
+            max(pos_err.tolist(), default=0.0) / position_tol,
+            max(rot_err.tolist(), default=0.0) / rotation_tol,
             com_err / com_tol if has_com else 0.0,
         )
         lin = None
