@@ -444,6 +444,7 @@ class CollisionChecker:
         self._sum_axes = np.tile(np.eye(n_b), (3, 1))
         self._env_pad = self.shapes.radii[:, None] + CENTRE_SLACK  # (S, 1)
         self._gap = np.empty(len(self._pair_ga))  # scratch, flat pairs
+        self._pair_motion = np.empty(len(self._pair_ga))  # scratch, flat pairs
         # joints carrying shapes, and each shape's bounding centre, homogeneous, (4, S)
         self._frame_joints, self._frame_of_shape = np.unique(
             self.shapes.joints, return_inverse=True
@@ -574,7 +575,9 @@ class CollisionChecker:
             turn *= self._turn_radii
             turn += 1e-9
             shapes += turn
-            self._lb -= motion.take(self._pair_ga) + motion.take(self._pair_gb)
+            pair_motion = self._pair_motion  # scratch: fewer allocations
+            np.add(motion.take(self._pair_ga), motion.take(self._pair_gb), out=pair_motion)
+            self._lb -= pair_motion
             self._unrefreshed += float(shapes.max())
         self._prev = (c, P, key)
 
