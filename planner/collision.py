@@ -12,10 +12,6 @@ are updated in C++ (``pin.updateGeometryPlacements``) and passed to ``coal.dista
 are. (Not ``pin.computeDistance``: its per-pair functor warm-starts GJK from the pair's
 previous call, so its distances depend on the call history, by up to GJK's tolerance, ~1e-6 m;
 ``coal.ComputeDistance`` functors too: distances, witness points or normals up to 3e-4 apart.)
-The joint placements for the bounds and each pair's witness points and normal are read in
-place, through numpy views of Pinocchio's ``data.oMi`` and of coal's ``DistanceResult``
-(one copy instead of one Boost.Python call per placement or point), each view taken only
-after it matched the objects' own accessors (:func:`_se3_vector_view`, :func:`_witness_row`).
 
 For a pair with witness points ``p1`` (on the robot link) and ``p2`` and unit normal ``n`` from
 shape 1 to shape 2 (world frame), the distance changes under a configuration step ``dq``
@@ -249,14 +245,11 @@ def _witness_row(res: coal.DistanceResult):
     def accessors() -> np.ndarray:
         return np.concatenate((normal, point1(), point2()))
 
-    addr = normal.__array_interface__["data"][0]
-    if (
-        normal.flags.owndata  # a copy, not res's memory
-        or normal.dtype != np.float64
-        or res.normal.__array_interface__["data"][0] != addr
-    ):
+    if normal.flags.owndata or normal.dtype != np.float64:  # a copy, not res's memory
         return accessors
-    view = np.frombuffer((ctypes.c_double * 9).from_address(addr), dtype=float)
+    view = np.frombuffer(
+        (ctypes.c_double * 9).from_address(normal.__array_interface__["data"][0]), dtype=float
+    )
     req, box, ball = distance_request(), coal.Box(0.1, 0.2, 0.3), coal.Sphere(0.05)
     for axis, t in (("z", [0.3, 0.1, -0.05]), ("x", [-0.02, 0.31, 0.2])):
         res.clear()
@@ -269,26 +262,23 @@ def _witness_row(res: coal.DistanceResult):
     return view.copy
 
 
-def _se3_vector_view(data, n: int) -> np.ndarray | None:
-    """A (n, 12) array viewing Pinocchio's ``data.oMi`` (``n`` joint placements) in place:
-    per placement the rotation column-major, then the translation [m]; or ``None`` if the
-    memory is not laid out so.
+def _se3_vector_view(vec, n: int) -> np.ndarray | None:
+    """A (n, 12) array viewing Pinocchio's vector of ``n`` placements ``vec`` (e.g.
+    ``data.oMi``) in place: per placement the rotation column-major, then the translation
+    [m]; or ``None`` if the memory is not laid out so.
 
     ``std::vector<SE3>`` stores each placement as its Eigen rotation (column-major) and
-    translation, 96 bytes, one after the other, and ``data.oMi[0].rotation`` is a numpy view
-    of the first: a view of the ``12 n`` doubles from there holds every placement, current
-    after each kinematics update, without one Python call per placement. Taken only if two
-    reads of ``data.oMi`` share that memory (not copies) and the view equals the placements'
-    own matrices (any other layout would show the rotations' ones elsewhere); it is valid
-    while ``data`` lives (its vectors keep their size).
+    translation, 96 bytes, one after the other, and ``vec[0].rotation`` is a numpy view of
+    the first: a view of the ``12 n`` doubles from there holds every placement, current
+    after each kinematics update, without one Python call per placement. Taken only if it
+    equals the placements' own matrices at the time (any other layout would show the
+    rotations' ones elsewhere); the view is valid while ``vec``'s data lives (its vectors
+    keep their size).
     """
-    vec, again = data.oMi, data.oMi  # both alive: copies would have different memory
     first = vec[0].rotation
     if first.flags.owndata or not first.flags.f_contiguous or first.dtype != np.float64:
         return None
     addr = first.__array_interface__["data"][0]
-    if again[0].rotation.__array_interface__["data"][0] != addr:
-        return None
     view = np.frombuffer((ctypes.c_double * (12 * n)).from_address(addr), dtype=float)
     view = view.reshape(n, 12)
     H = np.array([M.homogeneous for M in vec.tolist()])
@@ -542,7 +532,7 @@ class CollisionChecker:
             return hit[1]
         if len(self._oMi_views) > 16:
             self._oMi_views.clear()
-        view = _se3_vector_view(data, self.model.njoints)
+        view = _se3_vector_view(data.oMi, self.model.njoints)
         self._oMi_views[id(data)] = (data, view)
         return view
 
