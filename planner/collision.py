@@ -262,32 +262,6 @@ def _witness_row(res: coal.DistanceResult):
     return view.copy
 
 
-def _se3_vector_view(vec, n: int) -> np.ndarray | None:
-    """A (n, 12) array viewing Pinocchio's vector of ``n`` placements ``vec`` (e.g.
-    ``data.oMi``) in place: per placement the rotation column-major, then the translation
-    [m]; or ``None`` if the memory is not laid out so.
-
-    ``std::vector<SE3>`` stores each placement as its Eigen rotation (column-major) and
-    translation, 96 bytes, one after the other, and ``vec[0].rotation`` is a numpy view of
-    the first: a view of the ``12 n`` doubles from there holds every placement, current
-    after each kinematics update, without one Python call per placement. Taken only if it
-    equals the placements' own matrices at the time (any other layout would show the
-    rotations' ones elsewhere); the view is valid while ``vec``'s data lives (its vectors
-    keep their size).
-    """
-    first = vec[0].rotation
-    if first.flags.owndata or not first.flags.f_contiguous or first.dtype != np.float64:
-        return None
-    addr = first.__array_interface__["data"][0]
-    view = np.frombuffer((ctypes.c_double * (12 * n)).from_address(addr), dtype=float)
-    view = view.reshape(n, 12)
-    H = np.array([M.homogeneous for M in vec.tolist()])
-    if len(H) != n:
-        return None
-    expect = np.concatenate((H[:, :3, :3].transpose(0, 2, 1).reshape(-1, 9), H[:, :3, 3]), 1)
-    return view if np.array_equal(view, expect) else None
-
-
 def _transforms(shp: RobotShapes, data) -> list:
     out = []
     for j, M in zip(shp.joints, shp.placements, strict=True):
@@ -336,7 +310,9 @@ class NearbyPairs(NamedTuple):
 
 _P1_P2_N = np.array([1, 2, 0])  # (normal, p1, p2) -> (p1, p2, normal)
 _ONES3 = np.ones(3)
-_ROTATION_ENTRIES = np.r_[np.ones(9), np.zeros(3)]  # of a placement row (R, then t)
+_ROTATION_ENTRIES = np.ones((4, 4))  # 1 on the rotation block of a flattened 4 x 4 placement
+_ROTATION_ENTRIES[3] = _ROTATION_ENTRIES[:, 3] = 0.0
+_ROTATION_ENTRIES = _ROTATION_ENTRIES.ravel()
 
 _NEXT = np.array([1, 2, 0])  # column i -> i + 1 (mod 3)
 _PREV = np.array([2, 0, 1])  # column i -> i - 1 (mod 3)
@@ -440,17 +416,10 @@ class CollisionChecker:
             self.shapes.joints, return_inverse=True
         )
         self._frame_joints = self._frame_joints.tolist()
-        # centre s, axis i = sum_k R[i, k] centre_k + t_i = column 3 s + i of P @ _centre_coeffs
-        # for the placements P (J, 12) of :meth:`_joint_frames` (R column-major, then t), at
-        # row (joint of s): flat index _centre_flat[s, i]
-        coeffs = np.zeros((12, n_s, 3))
-        for i in range(3):
-            coeffs[3 * np.arange(3) + i, :, i] = self.shapes.centres.T
-            coeffs[9 + i, :, i] = 1.0
-        self._centre_coeffs = coeffs.reshape(12, 3 * n_s)
-        cols = 3 * np.arange(n_s)[:, None] + np.arange(3)[None]
-        self._centre_flat = self._frame_of_shape[:, None] * (3 * n_s) + cols  # (S, 3)
-        self._oMi_views: dict = {}  # id(data) -> (data, view of data.oMi or None)
+        self._centres_h = np.vstack([self.shapes.centres.T, np.ones(n_s)])
+        # centre s, axis i = row 4 * (joint of s) + i, column s of (4 J, 4) @ (4, S)
+        rows = 4 * self._frame_of_shape[:, None] + np.arange(3)[None]
+        self._centre_flat = rows * n_s + np.arange(n_s)[:, None]  # (S, 3)
         # |R - R0|_2 * radius = |R - R0|_F * _turn_radii (the turn part of the motion bound)
         self._turn_radii = self.shapes.radii / math.sqrt(2.0)
         self._data = self.model.createData()
@@ -511,32 +480,16 @@ class CollisionChecker:
         return out
 
     def _joint_frames(self, data) -> tuple[np.ndarray, np.ndarray]:
-        """Placements (J, 12) of the joints carrying shapes (rotation column-major, then
-        translation [m]) and bounding-sphere centres [m] (S, 3) of the shapes, world frame
-        (the placements from a view of ``data.oMi``, :func:`_se3_vector_view`, else read as
-        a list; the centres from one product of every joint with every centre)."""
-        view = self._oMi_view(data)
-        if view is not None:
-            P = view.take(self._frame_joints, axis=0)
-        else:
-            oMi = data.oMi.tolist()
-            H = np.array([oMi[j].homogeneous for j in self._frame_joints])  # (J, 4, 4)
-            P = np.concatenate((H[:, :3, :3].transpose(0, 2, 1).reshape(-1, 9), H[:, :3, 3]), 1)
-        c = (P @ self._centre_coeffs).take(self._centre_flat)
-        return P, c
+        """Placements (J, 4, 4) (homogeneous matrices) of the joints carrying shapes and
+        bounding-sphere centres [m] (S, 3) of the shapes, world frame (``data.oMi`` read once,
+        as a list: half the cost of indexing; the centres from one product of every joint
+        with every centre)."""
+        oMi = data.oMi.tolist()
+        H = np.array([oMi[j].homogeneous for j in self._frame_joints])  # (J, 4, 4)
+        c = (H.reshape(-1, 4) @ self._centres_h).take(self._centre_flat)
+        return H, c
 
-    def _oMi_view(self, data) -> np.ndarray | None:
-        """:func:`_se3_vector_view` of ``data.oMi``, kept per Pinocchio data (with it)."""
-        hit = self._oMi_views.get(id(data))
-        if hit is not None and hit[0] is data:
-            return hit[1]
-        if len(self._oMi_views) > 16:
-            self._oMi_views.clear()
-        view = _se3_vector_view(data.oMi, self.model.njoints)
-        self._oMi_views[id(data)] = (data, view)
-        return view
-
-    def _update_bounds(self, c: np.ndarray, P: np.ndarray, key: object = None) -> None:
+    def _update_bounds(self, c: np.ndarray, H: np.ndarray, key: object = None) -> None:
         """Lower the distance bounds by the largest motion of each shape since the last call.
 
         A point within ``radius`` of a shape's bounding centre moves by at most
@@ -547,21 +500,21 @@ class CollisionChecker:
 
         Args:
             c: bounding-sphere centres [m], world, (S, 3).
-            P: placements of the joints carrying shapes (:meth:`_joint_frames`), world,
-                (J, 12).
+            H: placements of the joints carrying shapes (:meth:`_joint_frames`), world,
+                (J, 4, 4).
             key: the configuration's key (:meth:`nearby`), kept with the poses.
         """
         if self._prev is not None:
-            c0, P0, _ = self._prev
-            dP = P - P0
-            dP *= dP
+            c0, H0, _ = self._prev
+            dH = H - H0
+            dH *= dH
             dc = c - c0
             dc *= dc
             motion = self._motion  # bodies: 0
             shapes = motion[: len(c)]
             np.sqrt(dc @ _ONES3, out=shapes)  # |delta centre|
             # |R - R0|_F from the squared differences of the rotation blocks
-            turn = np.sqrt(dP @ _ROTATION_ENTRIES).take(self._frame_of_shape)
+            turn = np.sqrt(dH.reshape(-1, 16) @ _ROTATION_ENTRIES).take(self._frame_of_shape)
             turn *= self._turn_radii
             turn += 1e-9
             shapes += turn
@@ -569,7 +522,7 @@ class CollisionChecker:
             np.add(motion.take(self._pair_ga), motion.take(self._pair_gb), out=pair_motion)
             self._lb -= pair_motion
             self._unrefreshed += float(shapes.max())
-        self._prev = (c, P, key)
+        self._prev = (c, H, key)
 
     def bounds(self) -> tuple:
         """A copy of the distance lower bounds and of the shape poses they hold at (the
@@ -615,8 +568,8 @@ class CollisionChecker:
         if key is not None and prev is not None and prev[2] == key:
             c = prev[0]
         else:
-            P, c = self._joint_frames(data)
-            self._update_bounds(c, P, key)
+            H, c = self._joint_frames(data)
+            self._update_bounds(c, H, key)
         checked = self._checked(ignore_limbs, self_collision)
         lb = self._lb
         if not gaps or self._unrefreshed < GAP_REFRESH:

@@ -437,29 +437,6 @@ def test_witness_points_read_in_place_equal_coals_accessors(robot):
         copy.deepcopy(fast)
 
 
-def test_joint_placements_read_in_place_equal_pinocchios(robot):
-    """The joint placements and bounding centres read through one view of data.oMi equal
-    those from each placement's own matrix bit for bit, and follow every kinematics update
-    of the same data (the view is taken once per data); a data whose view is not available
-    falls back to the matrices."""
-    m = robot.model
-    checker = CollisionChecker(robot, _bodies())
-    d, plain = m.createData(), m.createData()
-    for seed in range(5):
-        q = _perturbed(robot, seed, 0.5)
-        pin.forwardKinematics(m, d, q)
-        pin.forwardKinematics(m, plain, q)
-        checker._oMi_views[id(plain)] = (plain, None)  # no view: the list of matrices
-        P, c = checker._joint_frames(d)
-        P0, c0 = checker._joint_frames(plain)
-        assert checker._oMi_views[id(d)][1] is not None
-        assert P.tobytes() == P0.tobytes() and c.tobytes() == c0.tobytes(), seed
-        oMi = d.oMi.tolist()
-        for row, j in zip(P, checker._frame_joints, strict=True):
-            assert np.array_equal(row[:9].reshape(3, 3).T, oMi[j].rotation)
-            assert np.array_equal(row[9:], oMi[j].translation)
-
-
 def test_cross_equals_np_cross_bit_for_bit():
     """The row-wise cross product of the constraint rows is np.cross's, bit for bit."""
     from planner.collision import _cross
