@@ -40,7 +40,6 @@ listed in :attr:`CollisionChecker.self_pairs_skipped`).
 
 from __future__ import annotations
 
-import ctypes
 import math
 from collections.abc import Iterable, Mapping, Sequence
 from functools import cache
@@ -53,7 +52,7 @@ import numpy as np
 import pinocchio as pin
 from scipy.spatial import ConvexHull, QhullError
 
-from planner.geometry import Box, Cylinder, rotation_about
+from planner.geometry import Box, Cylinder
 from planner.robot import Robot, robots_dir
 
 DISTAL_JOINTS = {"hand": 1, "foot": 2}
@@ -228,40 +227,6 @@ def distance_request() -> coal.DistanceRequest:
     return req
 
 
-def _witness_row(res: coal.DistanceResult):
-    """A function returning ``res``'s normal and witness points as one new (9,) array
-    ``(normal, p1, p2)`` [-, m, m], read in place when coal's layout allows it.
-
-    coal's ``DistanceResult`` holds its ``normal`` followed by ``nearest_points`` (two
-    ``Vec3s``); ``res.normal`` is a numpy view of the first, and a view of the 9 doubles from
-    there copies all three at once, where ``getNearestPoint1``/``2`` cost one Boost.Python
-    call each (the pair search reads them for ~23 pairs per call). The view is used only if
-    it equals the accessors on two computed distances, else the function concatenates the
-    accessors' copies (the same numbers). ``res`` must outlive the function.
-    """
-    normal = res.normal
-    point1, point2 = res.getNearestPoint1, res.getNearestPoint2
-
-    def accessors() -> np.ndarray:
-        return np.concatenate((normal, point1(), point2()))
-
-    if normal.flags.owndata or normal.dtype != np.float64:  # a copy, not res's memory
-        return accessors
-    view = np.frombuffer(
-        (ctypes.c_double * 9).from_address(normal.__array_interface__["data"][0]), dtype=float
-    )
-    req, box, ball = distance_request(), coal.Box(0.1, 0.2, 0.3), coal.Sphere(0.05)
-    for axis, t in (("z", [0.3, 0.1, -0.05]), ("x", [-0.02, 0.31, 0.2])):
-        res.clear()
-        rot = coal.Transform3s(rotation_about(axis, 0.4), np.zeros(3))
-        coal.distance(box, rot, ball, coal.Transform3s(np.eye(3), np.array(t)), req, res)
-        if not np.array_equal(view, accessors()):
-            res.clear()
-            return accessors
-    res.clear()
-    return view.copy
-
-
 def _transforms(shp: RobotShapes, data) -> list:
     out = []
     for j, M in zip(shp.joints, shp.placements, strict=True):
@@ -308,7 +273,6 @@ class NearbyPairs(NamedTuple):
     n: np.ndarray  # unit normal from a to b, world, (A, 3)
 
 
-_P1_P2_N = np.array([1, 2, 0])  # (normal, p1, p2) -> (p1, p2, normal)
 _ONES3 = np.ones(3)
 _ROTATION_ENTRIES = np.ones((4, 4))  # 1 on the rotation block of a flattened 4 x 4 placement
 _ROTATION_ENTRIES[3] = _ROTATION_ENTRIES[:, 3] = 0.0
@@ -361,8 +325,7 @@ class CollisionChecker:
         self._geom_model = _geometry_model(self.shapes, self.bodies)
         self._geom_data = self._geom_model.createData()
         self._geoms = (*self.shapes.shapes, *self._bshapes)  # geometry index -> coal shape
-        self._res = coal.DistanceResult()  # kept for the checker's life: _witness_row views it
-        self._witness_row = _witness_row(self._res)
+        self._res = coal.DistanceResult()
         self._support = _support_columns(self.model)
         self._shape_support = self._support[self.shapes.joints]  # (S, nv) bool
         self._pinned_cache: dict = {}
@@ -661,12 +624,24 @@ class CollisionChecker:
         n_pairs = len(idx)
         if n_pairs:
             pin.updateGeometryPlacements(self.model, data, self._geom_model, self._geom_data)
-        dist, kept, rows = [], [], []
+        dist, kept, p1, p2, n = [], [], [], [], []
         geoms, oMg = self._geoms, self._geom_data.oMg.tolist()
         distance, req, res = coal.distance, self._req, self._res
-        # bound once: Boost.Python builds a new bound method at every lookup
-        clear, add_dist, add_kept, add_row = res.clear, dist.append, kept.append, rows.append
-        witness_row = self._witness_row  # (normal, p1, p2) of res, a copy
+        # bound once: Boost.Python builds a new bound method (or array view) at every lookup;
+        # res.normal is a view into res, which is reused, hence copied
+        clear, point1, point2, copy_normal = (
+            res.clear,
+            res.getNearestPoint1,  # copies
+            res.getNearestPoint2,
+            res.normal.copy,
+        )
+        add_dist, add_kept, add_p1, add_p2, add_n = (
+            dist.append,
+            kept.append,
+            p1.append,
+            p2.append,
+            n.append,
+        )
         ga, gb = self._pair_ga_list, self._pair_gb_list
         for k in idx.tolist():
             clear()
@@ -675,14 +650,14 @@ class CollisionChecker:
             add_dist(d)
             if d < activation:
                 add_kept(k)
-                add_row(witness_row())
+                add_p1(point1())
+                add_p2(point2())
+                add_n(copy_normal())
         self.gjk_calls += n_pairs
         dist = np.array(dist, dtype=float)
         self._lb[idx] = dist
-        # one conversion (concatenate: faster than np.array's shape discovery), then the
-        # rows' (normal, p1, p2) as p1, p2, n of shape (A, 3), each contiguous
-        witness = (np.concatenate(rows) if kept else np.empty(0)).reshape(-1, 3, 3)
-        witness = witness.transpose(1, 0, 2).take(_P1_P2_N, axis=0)
+        # one conversion (concatenate: faster than np.array's shape discovery)
+        witness = (np.concatenate(p1 + p2 + n) if kept else np.empty(0)).reshape(3, -1, 3)
         if len(kept) < n_pairs:
             dist = dist[dist < activation]
         kept = np.array(kept, dtype=int)
@@ -856,11 +831,6 @@ class CollisionChecker:
                 other = self.shapes.links[b] if is_self else (self.bodies[b].name or f"bodies[{b}]")
                 best = MinClearance(dist, self.shapes.links[a], -1 if is_self else b, other)
         return best
-
-    def __reduce_ex__(self, protocol):
-        """Not copyable or picklable: :meth:`nearby` reads the checker's own coal distance
-        result in place (a copy would read the original's); build a new checker instead."""
-        raise TypeError(f"{type(self).__name__} cannot be copied or pickled; build a new one")
 
     def __repr__(self) -> str:
         return (

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import copy
-
 import numpy as np
 import pinocchio as pin
 import pytest
@@ -407,34 +405,6 @@ def test_small_steps_without_gap_refresh_find_every_close_pair(talos):
         for key, (dist, *_) in ref.items():
             assert abs(ours[key] - dist) <= 1e-9
     assert skipped > 10, skipped
-
-
-def test_witness_points_read_in_place_equal_coals_accessors(robot):
-    """nearby()'s witness points and normals read from the distance result in place (one
-    view of coal's normal and nearest points) equal those of coal's accessors bit for bit,
-    penetrations included; on the installed coal the in-place view is the one used."""
-    m = robot.model
-    d = m.createData()
-    pin.framesForwardKinematics(m, d, robot.q_reference)
-    hand = d.oMf[robot.limb("right_hand").frame_id].translation
-    bodies = (*_bodies(), Box([0.3, 0.3, 0.05], hand, name="through_right_hand"))
-    fast, plain = CollisionChecker(robot, bodies), CollisionChecker(robot, bodies)
-    res = plain._res
-    plain._witness_row = lambda: np.concatenate(
-        (res.normal, res.getNearestPoint1(), res.getNearestPoint2())
-    )
-    assert getattr(fast._witness_row, "__name__", "") == "copy"  # the view's copy
-    negative = 0
-    for seed in range(8):
-        pin.forwardKinematics(m, d, _perturbed(robot, seed, 0.6 if seed % 2 else 0.15))
-        got, expect = fast.nearby(d, activation=0.1), plain.nearby(d, activation=0.1)
-        for x, y in zip(got, expect, strict=True):
-            assert x.dtype == y.dtype and x.shape == y.shape and x.tobytes() == y.tobytes()
-            assert x.flags.c_contiguous
-        negative += int((got.dist < 0).sum())
-    assert negative > 0
-    with pytest.raises(TypeError, match="copied"):  # a copy would read fast's result
-        copy.deepcopy(fast)
 
 
 def test_cross_equals_np_cross_bit_for_bit():
