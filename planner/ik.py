@@ -465,12 +465,13 @@ def _solve_step(P, g, G, h, lb, ub, solver):
                 )
         except Exception:
             x = None
-        if x is None or not np.isfinite(x).all():
+        # count_nonzero: the any/all tests without ndarray.any's Python-level wrapper
+        if x is None or np.count_nonzero(np.isfinite(x)) < len(x):
             continue
         tol = 1e-6
-        if ((x < lb - tol) | (x > ub + tol)).any():
+        if np.count_nonzero((x < lb - tol) | (x > ub + tol)):
             continue
-        if len(hh) and (G @ x > hh + tol * (1 + np.abs(hh))).any():
+        if len(hh) and np.count_nonzero(G @ x > hh + tol * (1 + np.abs(hh))):
             continue
         return np.minimum(np.maximum(x, lb), ub), tag  # = np.clip, without its overhead
     x = np.linalg.solve(P, -g)
@@ -606,6 +607,7 @@ def solve_ik(
         (damping, posture_weight),
     )
     fa = free[6:]  # free actuated velocity indices
+    w_col = w_rows[:, None]
     A = np.zeros((rows, nv))
     b = np.zeros(rows)
     q_ref = robot.q_reference
@@ -661,9 +663,11 @@ def solve_ik(
             A[rows - n_grav :] = w_tau[:, None] * dg_dq[grav]
             b[rows - n_grav :] = -w_tau * g_q[grav]
             grav_res = float(np.linalg.norm(b[rows - n_grav :]))
-        score = max(  # max(e) / tol = max(e / tol): the rounded division is monotonic
-            float(pos_err.max(initial=0.0)) / position_tol,
-            float(rot_err.max(initial=0.0)) / rotation_tol,
+        # max(e) / tol = max(e / tol): the rounded division is monotonic; the errors are
+        # finite norms (>= 0), whose largest Python's max finds as numpy's does
+        score = max(
+            max(pos_err.tolist(), default=0.0) / position_tol,
+            max(rot_err.tolist(), default=0.0) / rotation_tol,
             com_err / com_tol if has_com else 0.0,
         )
         lin = None
@@ -710,7 +714,7 @@ def solve_ik(
             if it == 0 and task_key:
                 _keep_tasks(checker, q, task_key, all_targets, A, n_task, b, pos_err, rot_err, com)
         # QP on the free coordinates
-        Wa = A[:, free] * w_rows[:, None]
+        Wa = A[:, free] * w_col
         wb = b * w_rows
         P = Wa.T @ Wa
         P.ravel()[:: len(free) + 1] += reg  # the diagonal (ravel: a view, P is contiguous)
@@ -728,7 +732,7 @@ def solve_ik(
             if lin is None:
                 lin = _linearisation(checker, d, q, activation, ignore, self_collision)
             G, h = _rows(checker, d, lin, margin, collision_gain, pinned)
-            G = G[:, free]
+            G = G[:, free]  # a copy: daqp takes writable arrays
         else:
             G, h = np.zeros((0, len(free))), np.zeros(0)
         x, method = _solve_step(P, g, G, h, lb, ub, solver)
@@ -745,8 +749,9 @@ def solve_ik(
     errors = {c.limb: (float(pos_err[k]), float(rot_err[k])) for k, c in enumerate(contacts)}
     if converged or not check_collisions:
         min_clear = clearance  # computed at this very q by the last linearisation
-    else:
-        min_clear = checker.min_clearance(q, ignore, self_collision, activation).value
+    else:  # checker.min_clearance(q, ...).value, without witness points: fewer GJK calls
+        pin.forwardKinematics(m, d, q)
+        min_clear = checker.smallest_distance(d, ignore, activation, self_collision, q.tobytes())
     if converged and min_clear < -clearance_tol:
         converged = False
         message = f"contacts reached but clearance {min_clear:.4f} m < -{clearance_tol} m"
