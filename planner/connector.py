@@ -875,6 +875,8 @@ def connect(
     gravity_weight: float = 0.0,
     gravity_trust_region: float = 0.05,
     lift_off_scan: bool = True,
+    lifted_com_height: bool = True,
+    lift_off_overshoot: float = 1.0,
 ) -> MotionPath:
     """Whole-body path from key pose ``start`` to key pose ``end`` (module docstring).
 
@@ -915,6 +917,16 @@ def connect(
             the CoM where :func:`lift_off` finds the least loaded lift-off posture on the
             line between the key poses' CoMs (``MotionPath.lift_off_fraction``; module
             docstring); off: always at the end key pose's CoM (the former path).
+        lifted_com_height: after a lift-off the CoM height follows the smoothstep from its
+            height at the release (the forward pass's) to the end key pose's (a CoM task on
+            all three axes); off: the height is left to the IK, as before the release.
+            Measured on the 0.35 m step-ladder plan's segment 21 (the left foot leaving
+            step 1, 8 s): off, the base rose 9 cm within 0.2 s after the release (the IK
+            straightening the standing leg at one sample), 1.16 x the instantaneous limit
+            on the standing hip; on, 1.02.
+        lift_off_overshoot: the lift-off may happen beyond the end key pose's CoM, up to
+            ``1 + lift_off_overshoot`` of the way (:func:`_lift_off_fraction`); 0: within
+            the way (the former rule).
 
     Raises:
         InvalidInput: the two states move more than one limb, or ``samples < 3``.
@@ -964,7 +976,7 @@ def connect(
     rel = release if lifts else 1.0
     frac = 1.0  # where on the CoM line the released limb lifts off
     if lifts and lift_off_scan:
-        frac = _lift_off_fraction(robot, start, end, bodies)
+        frac = _lift_off_fraction(robot, start, end, bodies, lift_off_overshoot)
     c_rel = c0 + frac * (c1 - c0)  # CoM target at the lift-off
     lift_paths = {
         lb: _lifted_path(
@@ -986,6 +998,8 @@ def connect(
         pos, R = lift_paths[ct.limb].pose(float(_smoothstep((x - rel) / (1.0 - rel))))
         return ContactState(ct.limb, pos, R, ct.limits)
 
+    rise = {}  # lifted_com_height: the CoM height [m] of the forward pass at the release
+
     def tasks(x):
         cs = [lifted(ct, x) if ct.limb in lifts and x > rel else ct for ct in contacts]
         if swing is not None:
@@ -995,7 +1009,12 @@ def connect(
         # (at c_rel), then goes on to the end key pose's with the limb off its contact
         if x <= rel:
             return cs, c0 + (c_rel - c0) * (x / rel)
-        return cs, c_rel + (c1 - c_rel) * float(_smoothstep((x - rel) / (1.0 - rel)))
+        u = float(_smoothstep((x - rel) / (1.0 - rel)))
+        com = c_rel + (c1 - c_rel) * u
+        if "z" in rise:
+            com = com.copy()
+            com[2] = rise["z"] + (c1[2] - rise["z"]) * u
+        return cs, com
 
     kw = dict(max_iterations=ik_iterations, damping=ik_damping)
     if gravity_weight > 0:  # actuated joints whose subtree holds no contact: least gravity torque
@@ -1008,12 +1027,18 @@ def connect(
     def solve(x, *seeds):
         """The IK from the first seed that converges (else the smallest contact error)."""
         cs, com = tasks(x)
+        wk = dict(kw)
+        if "z" in rise and x > rel:
+            wk["com_weights"] = (1.0, 1.0, 1.0)
         best, error = None, None
         for q_init in seeds:
             try:
-                ik = solve_ik(robot, cs, com, q_init, bodies, **kw)
+                ik = solve_ik(robot, cs, com, q_init, bodies, **wk)
                 if not ik.converged:  # finish with the plain IK (damping: slow near singularities)
-                    ik = solve_ik(robot, cs, com, ik.q, bodies, max_iterations=ik_iterations)
+                    ik = solve_ik(
+                        robot, cs, com, ik.q, bodies, max_iterations=ik_iterations,
+                        com_weights=wk.get("com_weights", (1.0, 1.0, 0.0)),
+                    )  # fmt: skip
             except PlannerError as e:  # e.g. a target out of reach from this seed's hip
                 error = e
                 continue
@@ -1033,6 +1058,8 @@ def connect(
     step = pin.difference(m, qa, qb) / (samples - 1) if seeding == "interpolate" else np.zeros(m.nv)
     qs = [np.array(qa)]
     for x in sig[1:]:
+        if lifted_com_height and lifts and x > rel and "z" not in rise:
+            rise["z"] = float(pin.centerOfMass(m, m.createData(), qs[-1])[2])
         seeds = [pin.integrate(m, qs[-1], step), qs[-1]] if seeding == "interpolate" else [qs[-1]]
         qs.append(np.array(solve(x, *seeds).q))
     if bidirectional:  # backward pass from the end key pose, blended with the forward one
@@ -1096,12 +1123,36 @@ def connect(
     )
 
 
-def _lift_off_fraction(robot: Robot, start: RobotState, end: RobotState, bodies) -> float:
+def _lift_off_fraction(
+    robot: Robot, start: RobotState, end: RobotState, bodies, overshoot: float = 0.0
+) -> float:
     """Where on the line between the key poses' horizontal CoMs [-] (0: start, 1: end) a
-    remove's limb lifts off in :func:`connect`: 1 when the static lift-off posture there is
-    within the instantaneous limits (or the transition is not a plain remove), else the
-    fraction of :func:`lift_off`'s least loaded posture over ``LIFT_OFF_FRACTIONS`` (1 when
-    none has wrenches within the contact limits)."""
+    remove's limb lifts off in :func:`connect`.
+
+    With ``overshoot`` > 0, first the postures within ``tau_max`` (:func:`lift_off`,
+    ``sustained``) at fractions 0, 0.1, ..., ``1 + overshoot``: 1 when the one at the end
+    key pose's CoM is, else the fraction nearest 1 of those that are. Measured on the 0.35 m
+    step-ladder plan's segment 21 (the left foot leaving step 1, the right foot on step 2):
+    at the end key pose's CoM the standing hip needs 1.39 ``tau_max`` to lift the foot (within
+    the instantaneous limit, so the lift-off check accepts it), and the body then rises
+    15 cm on that leg: every duration broke the 3 s average or, faster, the instantaneous
+    limit. At 1.3 of the way (4 cm further over the standing foot) the lift-off is within
+    ``tau_max`` and the motion has a window ([7.4, 8] s).
+
+    Otherwise (no such posture, or ``overshoot`` 0): 1 when the static lift-off posture at
+    the end key pose's CoM is within the instantaneous limits (or the transition is not a
+    plain remove), else the fraction of :func:`lift_off`'s least loaded posture over
+    ``LIFT_OFF_FRACTIONS`` (1 when none has wrenches within the contact limits)."""
+    if overshoot > 0:
+        n = round(10 * (1.0 + overshoot))
+        fr = tuple(float(f) for f in np.linspace(0.0, 1.0 + overshoot, n + 1))
+        try:
+            lo = lift_off(robot, start, end, bodies, fractions=fr, sustained=True)
+        except InvalidInput:  # e.g. a released contact while another limb swings
+            return 1.0
+        ok = [f for f, p in zip(fr, lo.peaks, strict=True) if p <= 1.0 + LIMIT_TOL]
+        if ok:
+            return float(min(ok, key=lambda f: abs(f - 1.0)))
     try:
         lo = lift_off(robot, start, end, bodies, fractions=LIFT_OFF_FRACTIONS)
     except InvalidInput:  # e.g. a released contact while another limb swings
@@ -1118,7 +1169,8 @@ class LiftOff:
     Attributes:
         limb: the removed limb.
         peak: ``max |BRLV|`` [-] of the best posture under the instantaneous limits (joint
-            torques over ``tau_max / 0.7``, contact forces and moments over their F_max),
+            torques over ``tau_max / 0.7``, or over ``tau_max`` with ``sustained``; contact
+            forces and moments over their F_max),
             the removed limb touching its contact with zero wrench (``inf``: no posture has
             wrenches within the contact limits).
         fraction: where on the line between the key poses' horizontal CoMs the best posture
@@ -1153,6 +1205,7 @@ def lift_off(
     solver: str = "daqp",
     q_init: np.ndarray | None = None,
     contact_tol: tuple[float, float] = (1e-3, 1e-2),
+    sustained: bool = False,
 ) -> LiftOff:
     """Can the limb removed from ``start`` to ``end`` leave its contact statically?
 
@@ -1190,6 +1243,7 @@ def lift_off(
         q_init: the first IK's seed (nq,) (default ``start.q``; later ones are
             warm-started by the previous fraction's posture).
         contact_tol: largest contact position [m] and rotation [rad] error of a posture.
+        sustained: the postures' BRLV under ``tau_max`` instead of the instantaneous limits.
 
     Raises:
         InvalidInput: ``start`` and ``end`` are not a remove (one contact of ``start``
@@ -1202,7 +1256,7 @@ def lift_off(
     limb = gone[0]
     contacts = tuple(start.contacts)
     bounds = np.array([0.0 if c.limb == limb else 1.0 for c in contacts])
-    fast = instantaneous_robot(robot)
+    limits = robot if sustained else instantaneous_robot(robot)
     z = np.zeros(robot.model.nv)
     c0, c1 = np.asarray(start.com, float), np.asarray(end.com, float)
     q = np.asarray(start.q if q_init is None else q_init)
@@ -1218,7 +1272,7 @@ def lift_off(
             pos, rot = np.max(list(ik.contact_errors.values()), axis=0)
             if not ik.converged and (pos > contact_tol[0] or rot > contact_tol[1]):
                 raise PlannerError("the IK does not hold the contacts at this fraction")
-            sol = dynamic_wrenches(fast, q, z, z, contacts, solver, wrench_bounds=bounds)
+            sol = dynamic_wrenches(limits, q, z, z, contacts, solver, wrench_bounds=bounds)
         except (InfeasibleStance, PlannerError):
             peaks.append(np.inf)
             continue
