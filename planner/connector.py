@@ -179,6 +179,7 @@ import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
+from types import MappingProxyType
 
 import coal
 import numpy as np
@@ -875,8 +876,8 @@ def connect(
     gravity_weight: float = 0.0,
     gravity_trust_region: float = 0.05,
     lift_off_scan: bool = True,
-    lifted_com_height: bool = True,
-    lift_off_overshoot: float = 1.0,
+    lifted_com_height: bool = False,
+    lift_off_overshoot: float = 0.0,
 ) -> MotionPath:
     """Whole-body path from key pose ``start`` to key pose ``end`` (module docstring).
 
@@ -923,10 +924,11 @@ def connect(
             Measured on the 0.35 m step-ladder plan's segment 21 (the left foot leaving
             step 1, 8 s): off, the base rose 9 cm within 0.2 s after the release (the IK
             straightening the standing leg at one sample), 1.16 x the instantaneous limit
-            on the standing hip; on, 1.02.
+            on the standing hip; on, 1.02. Off by default; :func:`lift_off_retry` uses it.
         lift_off_overshoot: the lift-off may happen beyond the end key pose's CoM, up to
-            ``1 + lift_off_overshoot`` of the way (:func:`_lift_off_fraction`); 0: within
-            the way (the former rule).
+            ``1 + lift_off_overshoot`` of the way, where its posture holds within
+            ``tau_max`` (:func:`_lift_off_fraction`); 0: within the way (default;
+            :func:`lift_off_retry` uses 1).
 
     Raises:
         InvalidInput: the two states move more than one limb, or ``samples < 3``.
@@ -1133,10 +1135,10 @@ def _lift_off_fraction(
     ``sustained``) at fractions 0, 0.1, ..., ``1 + overshoot``: 1 when the one at the end
     key pose's CoM is, else the fraction nearest 1 of those that are. Measured on the 0.35 m
     step-ladder plan's segment 21 (the left foot leaving step 1, the right foot on step 2):
-    at the end key pose's CoM the standing hip needs 1.39 ``tau_max`` to lift the foot (within
+    at the end key pose's CoM the standing hip needs 1.42 ``tau_max`` to lift the foot (within
     the instantaneous limit, so the lift-off check accepts it), and the body then rises
     15 cm on that leg: every duration broke the 3 s average or, faster, the instantaneous
-    limit. At 1.3 of the way (4 cm further over the standing foot) the lift-off is within
+    limit. At 1.3 of the way (2.5 cm further over the standing foot) the lift-off is within
     ``tau_max`` and the motion has a window ([7.4, 8] s).
 
     Otherwise (no such posture, or ``overshoot`` 0): 1 when the static lift-off posture at
@@ -1867,6 +1869,36 @@ def segment_timing(robot: Robot, path: MotionPath) -> tuple[TimingResult, bool]:
         return timing, False
     alt = timing_window(robot, path, sustained=True)
     return (alt, True) if alt.feasible else (timing, False)
+
+
+#: :func:`connect` options of :func:`lift_off_retry`.
+LIFT_OFF_RETRY = MappingProxyType({"lifted_com_height": True, "lift_off_overshoot": 1.0})
+
+
+def lift_off_retry(
+    robot: Robot, start: RobotState, end: RobotState, bodies: Sequence, path: MotionPath
+) -> tuple[MotionPath, TimingResult, bool] | None:
+    """A second try for a remove whose limb lifts off and whose ``path`` (:func:`connect`
+    with its defaults) has no duration window: the transition connected again with
+    ``LIFT_OFF_RETRY`` (the lift-off beyond the end key pose's CoM where it holds within
+    ``tau_max``, the CoM height after it a smoothstep) and :func:`segment_timing`'s window
+    for it: ``(path, timing, sustained)`` if it has one, else ``None``.
+
+    A second try, not the default, because it changes the paths of removes that have a
+    window: measured with both on by default, the car entry's ``connect_check`` search
+    (1.0 x) spent its 50 backtracks without a plan (it finds one with the defaults, every
+    segment executed), and the 0.35 m step-ladder plan's segment 9 had [3.75, 6.31] s
+    instead of [6.56, 8] s. Used by :func:`planner.playback.execute_segment` and the
+    sequencer's ``connect_check``, which thus accept the same transitions.
+
+    Raises:
+        PlannerError: from :func:`connect`.
+    """
+    if not path.lifted:
+        return None
+    retry = connect(robot, start, end, bodies, **LIFT_OFF_RETRY)
+    timing, sustained = segment_timing(robot, retry)
+    return (retry, timing, sustained) if timing.feasible else None
 
 
 @dataclass(frozen=True)

@@ -24,8 +24,14 @@ saturates there, so the contacts' slip grows with the duration (step ladder, tor
 foot slip 19.4 mm at 2.3 s, 19.7 mm at 2.4 s, 22 mm and the grasp missed by 41 mm at 3.5 s, a
 fall at the window's middle 5.14 s).
 
+A remove whose limb lifts off and that has no window either way is connected a second time
+(:func:`~planner.connector.lift_off_retry`: the lift-off beyond the end key pose's CoM where
+it holds within ``tau_max``, the CoM height after it a smoothstep), as the sequencer's
+``connect_check`` does.
+
 ``connect_options`` are passed to :func:`~planner.connector.connect` (e.g. its
-``approach_distance``); the defaults are the connector's.
+``approach_distance``); the defaults are the connector's (with ``connect_options``, no second
+try).
 
 Used by :mod:`brlv_gym` (``execute="pybullet"``) and ``brlv-plan --execute``.
 """
@@ -41,6 +47,7 @@ from planner.connector import (
     TimedPath,
     TimingResult,
     connect,
+    lift_off_retry,
     segment_timing,
     time_trajectory,
     transition_key,
@@ -142,6 +149,13 @@ def execute_segment(
             msg = f"connect: {e}"
             return SegmentResult(a.phase, b.phase, b.target_limb, None, 0.0, False, msg, planned)
         timing, sustained = segment_timing(robot, path)
+        if not timing.feasible and not connect_options:  # a lifted remove: a second try
+            try:
+                again = lift_off_retry(robot, a, b, bodies, path)
+            except PlannerError:
+                again = None
+            if again is not None:
+                path, timing, sustained = again
     window = (float(timing.t_min), float(timing.t_max)) if timing.feasible else None
     duration = 0.5 * (window[0] + window[1]) if window else float(fallback_duration)
     if sustained:  # its joints sit at tau_max all along: as short as the window allows

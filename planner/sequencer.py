@@ -57,6 +57,7 @@ from planner.connector import (
     TimedPath,
     connect,
     lift_off,
+    lift_off_retry,
     segment_timing,
     transition_key,
 )
@@ -171,7 +172,9 @@ class SequencerConfig:
             :func:`~planner.connector.connect` builds its path and
             :func:`~planner.connector.segment_timing` finds a duration window within the
             instantaneous and 3 s average torque limits and the contact limits (what
-            ``brlv-plan --execute`` executes). A remove without one fails (backtrack), a
+            ``brlv-plan --execute`` executes; a lifted remove without one gets
+            :func:`~planner.connector.lift_off_retry`'s second try). A remove without one
+            fails (backtrack), a
             reach without one is a failed candidate, a suspend without one is replaced by
             the reach state itself (no motion). The path must also not jump: no actuated
             joint may change by more than ``connect_max_joint_step`` [rad] between two of
@@ -527,12 +530,27 @@ class _Sequencer:
                 timing, sustained = segment_timing(self.robot, path)
                 ok = timing.feasible
                 why = f"no duration window for the {b.phase} ({timing.limit_above or 'contact'})"
+                if not ok:  # a lifted remove: the connector's second try
+                    again = self._lift_off_retry(a, b, path)
+                    if again is not None:
+                        (path, timing, sustained), ok = again, True
         if ok:
             self.connections[transition_key(a, b)] = TimedPath(path, timing, sustained)
             return b
         self.connect_rejections += 1
         self.last_failure, self.last_reason = None, why
         return None
+
+    def _lift_off_retry(self, a: RobotState, b: RobotState, path):
+        """:func:`~planner.connector.lift_off_retry` for ``connect_check``, whose path must
+        also pass the joint-step test (``None`` if not, or if connecting fails)."""
+        try:
+            again = lift_off_retry(self.robot, a, b, self.bodies, path)
+        except PlannerError:
+            return None
+        if again is None or again[0].largest_joint_step()[0] > self.cfg.connect_max_joint_step:
+            return None
+        return again
 
     def prune_connections(self, frames: Sequence[_Frame]) -> None:
         """Drop the stored paths of transitions no frame of ``frames`` holds any more

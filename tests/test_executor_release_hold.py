@@ -31,12 +31,8 @@ def left_foot_release():
 
 @cache
 def release_trajectory():
-    """The motion the hold was measured on: connected with the CoM height left to the IK
-    after the release and the lift-off at the end key pose's CoM (the connector's defaults
-    until the eleventh session), executed at 7.28 s in its window [6.56, 8] s."""
     robot, bodies, a, b = left_foot_release()
-    path = connect(robot, a, b, bodies, lifted_com_height=False, lift_off_overshoot=0.0)
-    return time_trajectory(robot, path, 7.28, dt=0.01)
+    return time_trajectory(robot, connect(robot, a, b, bodies), 7.28, dt=0.01)
 
 
 def test_release_hold_pulls_an_unloading_foot_back_in_the_contact_plane():
