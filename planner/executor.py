@@ -492,6 +492,31 @@ class ComBalance:
         return (self.H[i] - self.H_hands[i]) @ f + s * hands
 
 
+class _Measured:
+    """Pinocchio data at the measured state, shared by the controllers that read it in one
+    control step (:class:`FootHold`, :class:`ReleaseHold`, :class:`_SwingServo`): joint
+    placements, frame placements, joint Jacobians and (with ``v``) velocities, computed once
+    per state (``forwardKinematics``, ``computeJointJacobians``, ``updateFramePlacements``)."""
+
+    def __init__(self, model):
+        self.model, self.data = model, model.createData()
+        self._key: tuple | None = None
+
+    def at(self, q: np.ndarray, v: np.ndarray | None = None):
+        """The data at ``q`` (nq,) and ``v`` (nv,: base twist in the base's LOCAL frame,
+        joint rates; ``None``: placements and Jacobians only), recomputed only for a new
+        state."""
+        key = (q.tobytes(), None if v is None else v.tobytes())
+        if key != self._key:
+            m, d = self.model, self.data
+            if v is not None:
+                pin.forwardKinematics(m, d, q, v)
+            pin.computeJointJacobians(m, d, q)
+            pin.updateFramePlacements(m, d)
+            self._key = key
+        return self.data
+
+
 class FootHold:
     """Loaded feet held flat on their contacts by their ankles (``ExecutorConfig.foot_hold``,
     module docstring).
@@ -515,6 +540,8 @@ class FootHold:
         traj: the trajectory.
         omega: natural frequency [rad/s] of the loop on the foot's own inertia.
         M: joint-space inertia matrix (nv, nv) at the start configuration (CRBA).
+        kinematics: the measured state's Pinocchio data, shared with the executor's other
+            controllers (default: its own).
         deadband: tilt [rad] left alone: PyBullet's sole rests ~0.7 mrad off Talos' sole
             frame, and holding that against the ground loaded the grasping arm (segment 2 of
             the 1.0 x step-ladder plan, a right-hand grasp: the elbow's trailing 3 s mean
@@ -535,14 +562,16 @@ class FootHold:
         omega: float,
         M: np.ndarray,
         deadband: float = 0.002,
+        kinematics: _Measured | None = None,
     ):
         m = robot.model
         self.model, self.data = m, m.createData()
+        self.kinematics = kinematics if kinematics is not None else _Measured(m)
         self.deadband = float(deadband)
         n, k = len(traj.times), len(traj.contacts)
         u = np.ones((n, k)) if traj.wrench_bounds is None else np.asarray(traj.wrench_bounds)
         self.u = np.clip(u, 0.0, 1.0)
-        data = self.data  # at the start configuration here; at the measured state in torques
+        data = self.data  # at the start configuration (the measured state: self.kinematics)
         pin.computeJointJacobians(m, data, np.asarray(traj.q[0]))
         pin.updateFramePlacements(m, data)
         self.feet = []
@@ -568,14 +597,12 @@ class FootHold:
     def torques(self, q: np.ndarray, v: np.ndarray, i: int) -> np.ndarray:
         """Joint torques [N m] (nu,) at the measured state ``q`` (nq,), ``v`` (nv,: base twist
         in the base's LOCAL frame, joint rates), sample ``i``."""
-        m, d = self.model, self.data
+        m = self.model
         out = np.zeros(m.nv - 6)
         held = [(j, f) for j, f in enumerate(self.feet) if self.u[i, f[0]] > 0]
         if not held:
             return out
-        pin.forwardKinematics(m, d, q, v)
-        pin.computeJointJacobians(m, d, q)
-        pin.updateFramePlacements(m, d)
+        d = self.kinematics.at(q, v)
         for j, (kc, fid, R_c, _, ankle) in held:
             s = self.u[i, kc]
             w = pin.getFrameVelocity(m, d, fid, pin.LOCAL_WORLD_ALIGNED).angular
@@ -607,15 +634,25 @@ class ReleaseHold:
             (``u`` from > 0 to 0) are held.
         omega: natural frequency [rad/s].
         M: joint-space inertia matrix (nv, nv) at the start configuration (CRBA).
+        kinematics: the measured state's Pinocchio data, shared with the executor's other
+            controllers (default: its own).
 
     Attributes:
         feet: ``(contact index, frame id, contact position, P, K, D)`` per released foot.
         u: planned wrench bounds, shape (N, k).
     """
 
-    def __init__(self, robot: Robot, traj: Trajectory, omega: float, M: np.ndarray):
+    def __init__(
+        self,
+        robot: Robot,
+        traj: Trajectory,
+        omega: float,
+        M: np.ndarray,
+        kinematics: _Measured | None = None,
+    ):
         m = robot.model
         self.model, self.data = m, m.createData()
+        self.kinematics = kinematics if kinematics is not None else _Measured(m)
         self.feet = []
         self.u = np.zeros((len(traj.times), len(traj.contacts)))
         if traj.wrench_bounds is None:
@@ -641,14 +678,12 @@ class ReleaseHold:
     def torques(self, q: np.ndarray, v: np.ndarray, i: int) -> np.ndarray:
         """Joint torques [N m] (nu,) at the measured state ``q`` (nq,), ``v`` (nv,: base twist
         in the base's LOCAL frame, joint rates), sample ``i``."""
-        m, d = self.model, self.data
+        m = self.model
         out = np.zeros(m.nv - 6)
         held = [f for f in self.feet if self.u[i, f[0]] > 0]
         if not held:
             return out
-        pin.forwardKinematics(m, d, q, v)
-        pin.computeJointJacobians(m, d, q)
-        pin.updateFramePlacements(m, d)
+        d = self.kinematics.at(q, v)
         for kc, fid, p_c, P, K, D in held:
             vel = pin.getFrameVelocity(m, d, fid, pin.LOCAL_WORLD_ALIGNED).linear
             f = (1.0 - self.u[i, kc]) * P @ (K @ (p_c - d.oMf[fid].translation) - D @ vel)
@@ -897,12 +932,15 @@ class Executor:
             balance = ComBalance(
                 robot, traj, cfg.balance_omega, hands=cfg.balance_hands, headroom=headroom
             )
+        measured = _Measured(robot.model)  # one kinematics update per step for all below
         hold = None
         if cfg.foot_hold > 0 and balance is not None:  # needs the measured state
-            hold = FootHold(robot, traj, cfg.foot_hold, M, cfg.foot_hold_deadband)
+            hold = FootHold(
+                robot, traj, cfg.foot_hold, M, cfg.foot_hold_deadband, kinematics=measured
+            )
         release = None
         if cfg.release_hold > 0 and balance is not None:  # needs the measured state
-            release = ReleaseHold(robot, traj, cfg.release_hold, M)
+            release = ReleaseHold(robot, traj, cfg.release_hold, M, kinematics=measured)
         dt = cfg.timestep
         sustained = AverageLimiter(robot.tau_max, traj.start.tau, dt)
         n_settle = round(cfg.settle / dt)
@@ -934,7 +972,7 @@ class Executor:
         closing = traj.swing_target is not None and robot.limb(traj.swing_limb).kind == "hand"
         swing_foot = traj.swing_target is not None and not closing
         servo = (
-            _SwingServo(robot, traj, cfg)
+            _SwingServo(robot, traj, cfg, kinematics=measured)
             if (closing and cfg.hand_servo) or (swing_foot and cfg.foot_servo)
             else None
         )
@@ -956,7 +994,7 @@ class Executor:
                 q, v = self._state(velocity=True)
                 qa, dqa = q[self._qidx], v[6:]
             if servo is not None and balance is not None and not landed:
-                qa_ref = qa_ref + servo.correction(q, near)
+                qa_ref = qa_ref + servo.correction(q, near, v)
             tau = ff + kp * (qa_ref - qa) + kd * (dqa_ref - dqa)
             if balance is not None:
                 tau += balance.torques(q, v, near)
@@ -1161,10 +1199,17 @@ class _SwingServo:
     integral action (``ExecutorConfig.hand_servo_integral_time``; :attr:`integral` [rad],
     the limb's joints)."""
 
-    def __init__(self, robot: Robot, traj: Trajectory, cfg: ExecutorConfig):
+    def __init__(
+        self,
+        robot: Robot,
+        traj: Trajectory,
+        cfg: ExecutorConfig,
+        kinematics: _Measured | None = None,
+    ):
         m = robot.model
         lb = robot.limb(traj.swing_limb)
-        self.model, self.data = m, m.createData()
+        self.model = m
+        self.kinematics = kinematics if kinematics is not None else _Measured(m)
         self.fid = lb.frame_id
         own = [m.getJointId(j) for j in lb.own_joints]
         self.cols = np.array([m.joints[j].idx_v for j in own])  # velocity indices
@@ -1179,11 +1224,10 @@ class _SwingServo:
             pin.framesForwardKinematics(m, ref, np.asarray(qk))
             self.targets.append(ref.oMf[self.fid].copy())
 
-    def correction(self, q: np.ndarray, k: int) -> np.ndarray:
-        """Correction [rad] of the actuated joint targets at measured ``q`` (nq,), sample ``k``."""
-        m, d = self.model, self.data
-        pin.computeJointJacobians(m, d, q)
-        pin.updateFramePlacements(m, d)
+    def correction(self, q: np.ndarray, k: int, v: np.ndarray | None = None) -> np.ndarray:
+        """Correction [rad] of the actuated joint targets at measured ``q`` (nq,), sample ``k``
+        (``v``: the measured velocity (nv,), for the shared :class:`_Measured` data only)."""
+        m, d = self.model, self.kinematics.at(q, v)
         cur, ref = d.oMf[self.fid], self.targets[k]
         e = np.concatenate(
             [ref.translation - cur.translation, pin.log3(ref.rotation @ cur.rotation.T)]

@@ -307,3 +307,37 @@ def test_hand_servo_makes_the_grasp_the_base_drift_would_miss():
             assert rep.success, rep.reason
             assert not rep.fall and max(rep.max_slip.values()) < 0.02
     assert landing[False] > cfg.grasp_slip > landing[True], landing
+
+
+def test_measured_kinematics_are_recomputed_for_every_new_state():
+    """The executor's controllers share one Pinocchio data per control step
+    (``planner.executor._Measured``): after a change of the configuration, or of the
+    velocity alone, its frame placements, Jacobians and velocities equal a fresh
+    computation; the same state twice is not recomputed (the data object is the same)."""
+    from planner.executor import _Measured
+    from planner.robot import load_robot
+
+    robot = load_robot("talos")
+    m = robot.model
+    rng = np.random.default_rng(3)
+    shared = _Measured(m)
+    fid = robot.limb("left_foot").frame_id
+    q = np.array(robot.q_reference)
+    for _ in range(3):
+        q = pin.integrate(m, q, 0.05 * rng.standard_normal(m.nv))
+        for v in (rng.standard_normal(m.nv), rng.standard_normal(m.nv)):  # v alone changes
+            d = shared.at(q, v)
+            ref = m.createData()
+            pin.forwardKinematics(m, ref, q, v)
+            pin.computeJointJacobians(m, ref, q)
+            pin.updateFramePlacements(m, ref)
+            np.testing.assert_array_equal(d.oMf[fid].homogeneous, ref.oMf[fid].homogeneous)
+            J = pin.getFrameJacobian(m, d, fid, pin.LOCAL_WORLD_ALIGNED)
+            np.testing.assert_array_equal(
+                J, pin.getFrameJacobian(m, ref, fid, pin.LOCAL_WORLD_ALIGNED)
+            )
+            w = pin.getFrameVelocity(m, d, fid, pin.LOCAL_WORLD_ALIGNED).vector
+            np.testing.assert_array_equal(
+                w, pin.getFrameVelocity(m, ref, fid, pin.LOCAL_WORLD_ALIGNED).vector
+            )
+            assert shared.at(q.copy(), v.copy()) is d
