@@ -565,15 +565,13 @@ class FootHold:
         kinematics: _Measured | None = None,
     ):
         m = robot.model
-        self.model, self.data = m, m.createData()
+        self.model = m
         self.kinematics = kinematics if kinematics is not None else _Measured(m)
         self.deadband = float(deadband)
         n, k = len(traj.times), len(traj.contacts)
         u = np.ones((n, k)) if traj.wrench_bounds is None else np.asarray(traj.wrench_bounds)
         self.u = np.clip(u, 0.0, 1.0)
-        data = self.data  # at the start configuration (the measured state: self.kinematics)
-        pin.computeJointJacobians(m, data, np.asarray(traj.q[0]))
-        pin.updateFramePlacements(m, data)
+        data = self.kinematics.at(np.asarray(traj.q[0]))  # the start configuration
         self.feet = []
         for kc, ct in enumerate(traj.contacts):
             lb = robot.limb(ct.limb)
@@ -581,7 +579,7 @@ class FootHold:
                 continue
             R = np.asarray(ct.rotation)
             J = pin.getFrameJacobian(m, data, lb.frame_id, pin.LOCAL_WORLD_ALIGNED)
-            cols = [m.joints[m.getJointId(j)].idx_v for j in lb.own_joints]
+            cols = lb.own_v.tolist()
             axes = R.T @ J[3:, cols]  # the leg joints' axes, contact frame
             inertia = np.zeros(3)
             ankle = []
@@ -651,21 +649,19 @@ class ReleaseHold:
         kinematics: _Measured | None = None,
     ):
         m = robot.model
-        self.model, self.data = m, m.createData()
+        self.model = m
         self.kinematics = kinematics if kinematics is not None else _Measured(m)
         self.feet = []
         self.u = np.zeros((len(traj.times), len(traj.contacts)))
         if traj.wrench_bounds is None:
             return
         self.u = np.clip(np.asarray(traj.wrench_bounds), 0.0, 1.0)
-        data = self.data
-        pin.computeJointJacobians(m, data, np.asarray(traj.q[0]))
-        pin.updateFramePlacements(m, data)
+        data = self.kinematics.at(np.asarray(traj.q[0]))  # the start configuration
         for kc, ct in enumerate(traj.contacts):
             lb = robot.limb(ct.limb)
             if lb.kind != "foot" or not self.u[0, kc] > 0 >= self.u[-1, kc]:
                 continue
-            cols = [m.joints[m.getJointId(j)].idx_v for j in lb.own_joints]
+            cols = lb.own_v.tolist()
             R = np.asarray(ct.rotation)
             J = pin.getFrameJacobian(m, data, lb.frame_id, pin.LOCAL_WORLD_ALIGNED)
             Jt = R[:, :2].T @ J[:3, cols]  # contact x, y
@@ -1211,8 +1207,7 @@ class _SwingServo:
         self.model = m
         self.kinematics = kinematics if kinematics is not None else _Measured(m)
         self.fid = lb.frame_id
-        own = [m.getJointId(j) for j in lb.own_joints]
-        self.cols = np.array([m.joints[j].idx_v for j in own])  # velocity indices
+        self.cols = np.array(lb.own_v)  # velocity indices
         self.n = robot.nu  # the actuated vector: velocity coordinates 6.. (as kp, tau_max)
         self.damping = float(cfg.hand_servo_damping)
         T = cfg.hand_servo_integral_time if lb.kind == "hand" else 0.0

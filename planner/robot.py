@@ -212,6 +212,7 @@ class Limb:
             i.e. the joints whose torques the limb's contact loads (the BRLV chain).
         tau_indices: indices of ``joints`` in the actuated torque vector, shape (n,).
         own_joints: joints of the limb's own branch (from the shoulder or hip down).
+        own_v: their velocity indices in the model (``idx_v``, free flyer first), shape (n,).
         patch: half sizes (x, y) of its contact surface [m].
         length: reach from the limb's first joint to its contact frame [m] (sum of the
             segment lengths along the chain, an upper bound on the reach).
@@ -227,6 +228,7 @@ class Limb:
     joints: tuple[str, ...]
     tau_indices: np.ndarray
     own_joints: tuple[str, ...]
+    own_v: np.ndarray
     patch: tuple[float, float]
     length: float
 
@@ -304,6 +306,8 @@ class Robot:
         own = tuple(chain[chain.index(ls.root_joint) :])
         idx = np.array([self.joint_names.index(n) for n in chain], dtype=int)
         idx.setflags(write=False)
+        own_v = np.array([m.joints[m.getJointId(n)].idx_v for n in own], dtype=int)
+        own_v.setflags(write=False)
         # segment lengths from the limb's root joint to the contact frame, in the neutral pose
         d = m.createData()
         pin.framesForwardKinematics(m, d, pin.neutral(m))
@@ -320,6 +324,7 @@ class Robot:
             joints=tuple(chain),
             tau_indices=idx,
             own_joints=own,
+            own_v=own_v,
             patch=ls.patch,
             length=length,
         )

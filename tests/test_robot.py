@@ -36,6 +36,9 @@ def test_limb_chains(talos):
     assert talos.limb("right_foot").joints == tuple(f"leg_right_{i}_joint" for i in range(1, 7))
     for limb in talos.limbs.values():
         assert [talos.joint_names[i] for i in limb.tau_indices] == list(limb.joints)
+        # own_v: the own joints' velocity indices (actuated index + 6 for the free flyer)
+        own = [talos.joint_names.index(n) + 6 for n in limb.own_joints]
+        assert limb.own_v.tolist() == own and limb.own_joints == limb.joints[-len(own) :]
 
 
 def test_unknown_names_list_the_valid_ones(talos):
