@@ -1876,27 +1876,38 @@ LIFT_OFF_RETRY = MappingProxyType({"lifted_com_height": True, "lift_off_overshoo
 
 
 def lift_off_retry(
-    robot: Robot, start: RobotState, end: RobotState, bodies: Sequence, path: MotionPath
+    robot: Robot,
+    start: RobotState,
+    end: RobotState,
+    bodies: Sequence,
+    path: MotionPath,
+    max_joint_step: float = np.inf,
 ) -> tuple[MotionPath, TimingResult, bool] | None:
     """A second try for a remove whose limb lifts off and whose ``path`` (:func:`connect`
     with its defaults) has no duration window: the transition connected again with
     ``LIFT_OFF_RETRY`` (the lift-off beyond the end key pose's CoM where it holds within
     ``tau_max``, the CoM height after it a smoothstep) and :func:`segment_timing`'s window
-    for it: ``(path, timing, sustained)`` if it has one, else ``None``.
+    for it: ``(path, timing, sustained)`` if it has one, else ``None`` (also when connecting
+    fails, or when an actuated joint of the new path changes by more than
+    ``max_joint_step`` [rad] between two IK samples, tested first:
+    :meth:`MotionPath.largest_joint_step`).
 
     A second try, not the default, because it changes the paths of removes that have a
     window: measured with both on by default, the car entry's ``connect_check`` search
     (1.0 x) spent its 50 backtracks without a plan (it finds one with the defaults, every
     segment executed), and the 0.35 m step-ladder plan's segment 9 had [3.75, 6.31] s
     instead of [6.56, 8] s. Used by :func:`planner.playback.execute_segment` and the
-    sequencer's ``connect_check``, which thus accept the same transitions.
-
-    Raises:
-        PlannerError: from :func:`connect`.
+    sequencer's ``connect_check`` (with its ``connect_max_joint_step``), which thus accept
+    the same transitions.
     """
     if not path.lifted:
         return None
-    retry = connect(robot, start, end, bodies, **LIFT_OFF_RETRY)
+    try:
+        retry = connect(robot, start, end, bodies, **LIFT_OFF_RETRY)
+    except PlannerError:
+        return None
+    if retry.largest_joint_step()[0] > max_joint_step:
+        return None
     timing, sustained = segment_timing(robot, retry)
     return (retry, timing, sustained) if timing.feasible else None
 

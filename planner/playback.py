@@ -150,10 +150,7 @@ def execute_segment(
             return SegmentResult(a.phase, b.phase, b.target_limb, None, 0.0, False, msg, planned)
         timing, sustained = segment_timing(robot, path)
         if not timing.feasible and not connect_options:  # a lifted remove: a second try
-            try:
-                again = lift_off_retry(robot, a, b, bodies, path)
-            except PlannerError:
-                again = None
+            again = lift_off_retry(robot, a, b, bodies, path)
             if again is not None:
                 path, timing, sustained = again
     window = (float(timing.t_min), float(timing.t_max)) if timing.feasible else None

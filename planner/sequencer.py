@@ -531,7 +531,9 @@ class _Sequencer:
                 ok = timing.feasible
                 why = f"no duration window for the {b.phase} ({timing.limit_above or 'contact'})"
                 if not ok:  # a lifted remove: the connector's second try
-                    again = self._lift_off_retry(a, b, path)
+                    again = lift_off_retry(
+                        self.robot, a, b, self.bodies, path, self.cfg.connect_max_joint_step
+                    )
                     if again is not None:
                         (path, timing, sustained), ok = again, True
         if ok:
@@ -540,17 +542,6 @@ class _Sequencer:
         self.connect_rejections += 1
         self.last_failure, self.last_reason = None, why
         return None
-
-    def _lift_off_retry(self, a: RobotState, b: RobotState, path):
-        """:func:`~planner.connector.lift_off_retry` for ``connect_check``, whose path must
-        also pass the joint-step test (``None`` if not, or if connecting fails)."""
-        try:
-            again = lift_off_retry(self.robot, a, b, self.bodies, path)
-        except PlannerError:
-            return None
-        if again is None or again[0].largest_joint_step()[0] > self.cfg.connect_max_joint_step:
-            return None
-        return again
 
     def prune_connections(self, frames: Sequence[_Frame]) -> None:
         """Drop the stored paths of transitions no frame of ``frames`` holds any more
