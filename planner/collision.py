@@ -757,8 +757,13 @@ class CollisionChecker:
         n_pairs = len(a)
         n_self = int(np.count_nonzero(is_self))
         k = n_pairs - n_self  # nearby lists the self pairs last: rows k: (slices, no masks)
-        if n_self and np.count_nonzero(is_self[k:]) < n_self:
-            return self._constraint_rows_masked(data, f, margin, self_margin, gain, hold_inside)
+        if n_self and np.count_nonzero(is_self[k:]) < n_self:  # other pairs: self ones last
+            order = np.argsort(is_self, kind="stable")
+            G, h = self.constraint_rows(
+                data, type(f)(*(x[order] for x in f)), margin, self_margin, gain, hold_inside
+            )
+            back = np.argsort(order)
+            return G[back], h[back]
         if n_self:  # both cross products at once: the same elementwise products
             cross = _cross(np.concatenate((n, n[k:])), np.concatenate((f.p1, f.p2[k:])))
             G = (n @ Jv - cross[:n_pairs] @ Jw) * support.take(a, axis=0)
@@ -774,24 +779,6 @@ class CollisionChecker:
             hold = pinned.take(a)
             if n_self:
                 hold[k:] |= pinned.take(b[k:])
-            m = np.where(hold, np.minimum(m, np.maximum(dist, 0.0)), m)
-        h = gain * (dist - m)
-        return G, h
-
-    def _constraint_rows_masked(self, data, f, margin, self_margin, gain, hold_inside):
-        """:meth:`constraint_rows` for pairs whose self pairs are not all last."""
-        a, b, is_self, dist = f.a, f.b, f.is_self, f.dist
-        J = data.J
-        Jv, Jw = J[:3], J[3:]
-        support = self._shape_support
-        G = (f.n @ Jv - _cross(f.n, f.p1) @ Jw) * support[a]
-        s = is_self
-        G[s] -= (f.n[s] @ Jv - _cross(f.n[s], f.p2[s]) @ Jw) * support[b[s]]
-        m = np.where(is_self, self_margin, margin)
-        pinned = self._pinned(hold_inside)
-        if pinned is not None:
-            hold = pinned[a]
-            hold |= is_self & pinned[np.where(is_self, b, 0)]
             m = np.where(hold, np.minimum(m, np.maximum(dist, 0.0)), m)
         h = gain * (dist - m)
         return G, h

@@ -6,7 +6,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from planner.collision import CollisionChecker, robot_shapes
+from planner.collision import CollisionChecker, _cross, robot_shapes
 from planner.geometry import Box, Cylinder, rotation_about
 from planner.pybullet_world import PyBulletWorld
 from planner.robot import load_robot
@@ -272,6 +272,23 @@ def test_constraint_rows_equal_point_jacobians(talos):
             np.testing.assert_allclose(row, expect, rtol=0, atol=1e-12)
 
 
+def _masked_rows(checker, data, f, margin, self_margin, gain, hold_inside):
+    """The constraint rows with boolean masks over all pairs (any order): the reference."""
+    a, b, is_self, dist = f.a, f.b, f.is_self, f.dist
+    Jv, Jw = data.J[:3], data.J[3:]
+    support = checker._shape_support
+    G = (f.n @ Jv - _cross(f.n, f.p1) @ Jw) * support[a]
+    s = is_self
+    G[s] -= (f.n[s] @ Jv - _cross(f.n[s], f.p2[s]) @ Jw) * support[b[s]]
+    m = np.where(is_self, self_margin, margin)
+    pinned = checker._pinned(hold_inside)
+    if pinned is not None:
+        hold = pinned[a]
+        hold |= is_self & pinned[np.where(is_self, b, 0)]
+        m = np.where(hold, np.minimum(m, np.maximum(dist, 0.0)), m)
+    return G, gain * (dist - m)
+
+
 def test_constraint_rows_with_self_pairs_last_equal_the_masked_rows_bit_for_bit(talos):
     """constraint_rows on nearby()'s pairs (self pairs last: rows sliced) equals the rows
     built with boolean masks bit for bit, held-inside limbs and margins included; pairs in
@@ -289,7 +306,7 @@ def test_constraint_rows_with_self_pairs_last_equal_the_masked_rows_bit_for_bit(
         kinds |= {bool(s) for s in f.is_self}
         for hold in ((), held):
             G, h = checker.constraint_rows(d, f, 0.005, 0.002, 0.8, hold)
-            G0, h0 = checker._constraint_rows_masked(d, f, 0.005, 0.002, 0.8, hold)
+            G0, h0 = _masked_rows(checker, d, f, 0.005, 0.002, 0.8, hold)
             assert np.array_equal(G, G0) and np.array_equal(h, h0), (seed, hold)
             perm = rng.permutation(len(f.a))
             Gp, hp = checker.constraint_rows(
