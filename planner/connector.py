@@ -1145,20 +1145,23 @@ def _lift_off_fraction(
     the end key pose's CoM is within the instantaneous limits (or the transition is not a
     plain remove), else the fraction of :func:`lift_off`'s least loaded posture over
     ``LIFT_OFF_FRACTIONS`` (1 when none has wrenches within the contact limits)."""
+    fr, n_plain = LIFT_OFF_FRACTIONS, len(LIFT_OFF_FRACTIONS)
     if overshoot > 0:
         n = round(10 * (1.0 + overshoot))
         fr = tuple(float(f) for f in np.linspace(0.0, 1.0 + overshoot, n + 1))
-        try:
-            lo = lift_off(robot, start, end, bodies, fractions=fr, sustained=True)
-        except InvalidInput:  # e.g. a released contact while another limb swings
-            return 1.0
+    try:
+        postures = _lift_off_postures(robot, start, end, bodies, fr)
+    except InvalidInput:  # e.g. a released contact while another limb swings
+        return 1.0
+    if overshoot > 0:
+        lo = _lift_off_peaks(robot, start, end, fr, postures, sustained=True)
         ok = [f for f, p in zip(fr, lo.peaks, strict=True) if p <= 1.0 + LIMIT_TOL]
         if ok:
             return float(min(ok, key=lambda f: abs(f - 1.0)))
-    try:
-        lo = lift_off(robot, start, end, bodies, fractions=LIFT_OFF_FRACTIONS)
-    except InvalidInput:  # e.g. a released contact while another limb swings
-        return 1.0
+        if fr[:n_plain] != LIFT_OFF_FRACTIONS:  # another IK chain: scan again
+            postures = _lift_off_postures(robot, start, end, bodies, LIFT_OFF_FRACTIONS)
+        fr, postures = LIFT_OFF_FRACTIONS, postures[:n_plain]
+    lo = _lift_off_peaks(robot, start, end, fr, postures)
     if lo.peaks[-1] <= 1.0 + LIMIT_TOL or not np.isfinite(lo.peak):
         return 1.0
     return float(lo.fraction)
@@ -1251,28 +1254,78 @@ def lift_off(
         InvalidInput: ``start`` and ``end`` are not a remove (one contact of ``start``
             absent from ``end``, no new contact).
     """
+    postures = _lift_off_postures(
+        robot, start, end, bodies, fractions, ik_iterations, q_init, contact_tol
+    )
+    return _lift_off_peaks(robot, start, end, fractions, postures, solver, sustained)
+
+
+def _removed_limb(start: RobotState, end: RobotState) -> str:
+    """The one limb in contact at ``start`` and not at ``end`` (:func:`lift_off`'s check)."""
     gone = [c.limb for c in start.contacts if end.contact(c.limb) is None]
     new = [c.limb for c in end.contacts if start.contact(c.limb) is None]
     if len(gone) != 1 or new:
         raise InvalidInput("end", (gone, new), "a remove releases exactly one contact")
-    limb = gone[0]
+    return gone[0]
+
+
+def _lift_off_postures(
+    robot: Robot,
+    start: RobotState,
+    end: RobotState,
+    bodies: Sequence,
+    fractions: Sequence[float],
+    ik_iterations: int = 100,
+    q_init: np.ndarray | None = None,
+    contact_tol: tuple[float, float] = (1e-3, 1e-2),
+) -> tuple[np.ndarray | None, ...]:
+    """:func:`lift_off`'s postures (nq,) per fraction, ``None`` where the IK does not hold
+    ``start``'s contacts within ``contact_tol`` ([m], [rad]). Each IK is warm-started by the
+    previous fraction's result, so a scan whose fractions begin with another's repeats its
+    postures exactly (:func:`_lift_off_fraction` evaluates one scan under both limits)."""
+    _removed_limb(start, end)
     contacts = tuple(start.contacts)
-    bounds = np.array([0.0 if c.limb == limb else 1.0 for c in contacts])
-    limits = robot if sustained else instantaneous_robot(robot)
-    z = np.zeros(robot.model.nv)
     c0, c1 = np.asarray(start.com, float), np.asarray(end.com, float)
     q = np.asarray(start.q if q_init is None else q_init)
-    best = (np.inf, np.nan, "", None)
-    peaks = []
+    out: list[np.ndarray | None] = []
     for f in fractions:
         try:
             ik = solve_ik(
                 robot, contacts, c0 + f * (c1 - c0), q, bodies,
                 max_iterations=ik_iterations, damping=1e-3,
             )  # fmt: skip
-            q = np.asarray(ik.q)
-            pos, rot = np.max(list(ik.contact_errors.values()), axis=0)
-            if not ik.converged and (pos > contact_tol[0] or rot > contact_tol[1]):
+        except PlannerError:
+            out.append(None)
+            continue
+        q = np.asarray(ik.q)
+        pos, rot = np.max(list(ik.contact_errors.values()), axis=0)
+        held = ik.converged or (pos <= contact_tol[0] and rot <= contact_tol[1])
+        out.append(q if held else None)
+    return tuple(out)
+
+
+def _lift_off_peaks(
+    robot: Robot,
+    start: RobotState,
+    end: RobotState,
+    fractions: Sequence[float],
+    postures: Sequence[np.ndarray | None],
+    solver: str = "daqp",
+    sustained: bool = False,
+) -> LiftOff:
+    """:func:`lift_off`'s result from its postures (:func:`_lift_off_postures`): the static
+    BRLV QP at each, the removed limb's wrench bound 0, under ``tau_max`` (``sustained``) or
+    the instantaneous limits."""
+    limb = _removed_limb(start, end)
+    contacts = tuple(start.contacts)
+    bounds = np.array([0.0 if c.limb == limb else 1.0 for c in contacts])
+    limits = robot if sustained else instantaneous_robot(robot)
+    z = np.zeros(robot.model.nv)
+    best = (np.inf, np.nan, "", None)
+    peaks = []
+    for f, q in zip(fractions, postures, strict=True):
+        try:
+            if q is None:
                 raise PlannerError("the IK does not hold the contacts at this fraction")
             sol = dynamic_wrenches(limits, q, z, z, contacts, solver, wrench_bounds=bounds)
         except (InfeasibleStance, PlannerError):

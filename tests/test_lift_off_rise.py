@@ -12,7 +12,10 @@ import pinocchio as pin
 from state_files import talos_states
 
 from planner.connector import (
+    LIFT_OFF_FRACTIONS,
     LIFT_OFF_RETRY,
+    _lift_off_peaks,
+    _lift_off_postures,
     _smoothstep,
     connect,
     dynamic_wrenches,
@@ -105,3 +108,20 @@ def test_the_second_try_has_a_duration_window():
     p, timing, _ = again
     assert timing.feasible and timing.t_max > timing.t_min > 0.0
     assert p.lift_off_fraction > 1.0
+
+
+def test_a_longer_lift_off_scan_repeats_the_shorter_ones_postures():
+    """The overshoot scan's first postures are the plain scan's, bit for bit (each IK is
+    warm-started by the previous fraction's, and the collision checker's caches do not change
+    an IK's result), so ``_lift_off_fraction`` evaluates the instantaneous limits on them
+    instead of solving the IKs again; the peaks then equal :func:`lift_off`'s own."""
+    robot, bodies, a, b = problem()
+    short = LIFT_OFF_FRACTIONS[:3]
+    longer = tuple(float(f) for f in np.linspace(0.0, 2.0, 21))[:5]
+    assert longer[:3] == short
+    p_long = _lift_off_postures(robot, a, b, bodies, longer)
+    p_short = _lift_off_postures(robot, a, b, bodies, short)
+    for u, v in zip(p_short, p_long[:3], strict=True):
+        assert u is not None and np.array_equal(u, v)
+    plain = lift_off(robot, a, b, bodies, fractions=short)
+    assert _lift_off_peaks(robot, a, b, short, p_long[:3]).peaks == plain.peaks
