@@ -1,0 +1,83 @@
+"""A foot leaving a lower tread whose second try jumps between IK branches: the playback's
+third try (``execute_segment(lift_off_fallback=True)``, :func:`planner.playback.lift_off_tries`)
+executes it in PyBullet within the motors' limits."""
+
+from __future__ import annotations
+
+from functools import cache
+
+import numpy as np
+from state_files import talos_states
+
+from planner.collision import CollisionChecker
+from planner.connector import connect, lift_off_retry, segment_timing
+from planner.executor import Executor
+from planner.playback import FALLBACK_MAX_JOINT_STEP, LIFT_OFF_FALLBACK, execute_segment
+
+#: Key poses 21 and 22 of the step-ladder plan at torque scale 1.0 with the ladder at 0.35 m
+#: (``brlv-plan --scene step_ladder --torque-scale 1.0 --scene-param base_distance=0.35
+#: --lift-off-check``): the left foot leaves step 1 (right foot on step 2, both hands on
+#: the rails).
+STATES = "step_ladder_left_foot_off_step1.json"
+
+
+@cache
+def problem():
+    from scenes import make_scene
+
+    robot, (a, b) = talos_states(STATES)
+    return robot, make_scene("step_ladder", base_distance=0.35).bodies, a, b
+
+
+@cache
+def default_path():
+    robot, bodies, a, b = problem()
+    return connect(robot, a, b, bodies)
+
+
+def _deepest(path) -> float:
+    """Smallest signed distance [m] of the path's spline (401 points, not only its IK
+    samples) to the scene bodies, the contacting limbs' distal links left out."""
+    robot, bodies, _, _ = problem()
+    checker = CollisionChecker(robot, bodies)
+    limbs = [c.limb for c in path.contacts]
+    return min(
+        checker.min_clearance(path.q(s), ignore_limbs=limbs, self_collision=False).value
+        for s in np.linspace(0.0, 1.0, 401)
+    )
+
+
+def test_the_second_try_passes_the_head_through_the_rail():
+    """The connector's paths: its default has no window; its second try has one, but its IK
+    samples jump 1.34 rad (``arm_left_2_joint``) between two samples and the spline between
+    them puts the head 4.9 cm into the right rail (the IK samples are clear), so the lift-off
+    tries refuse it; the third try moves no joint more than 0.5 rad between samples (0.29) and
+    its spline stays clear of the bodies (4.8 mm)."""
+    robot, bodies, a, b = problem()
+    path = default_path()
+    assert path.lifted == ("left_foot",)
+    assert not segment_timing(robot, path)[0].feasible
+    second = lift_off_retry(robot, a, b, bodies, path)
+    assert second is not None and second[1].feasible
+    assert second[0].largest_joint_step()[0] > 1.0
+    assert _deepest(second[0]) < -0.03
+    assert lift_off_retry(robot, a, b, bodies, path, FALLBACK_MAX_JOINT_STEP) is None
+    third = connect(robot, a, b, bodies, **LIFT_OFF_FALLBACK)
+    assert third.largest_joint_step()[0] <= FALLBACK_MAX_JOINT_STEP
+    assert _deepest(third) > 0.0
+
+
+def test_the_foot_leaves_step_1_with_the_third_try():
+    """Executed at its window's short end plus 5 % (sustained wrenches): no fall, no grasp
+    lost, every contact's slip below 2 cm, and the applied torques within the instantaneous
+    limit tau_max / 0.7 and their trailing 3 s mean within tau_max. (With the second try the
+    head hits the rail at 4.5 s, the left grasp is lost and the robot falls at 5.2 s.)"""
+    robot, bodies, a, b = problem()
+    with Executor(robot, bodies) as ex:
+        seg = execute_segment(ex, robot, a, b, bodies, lift_off_fallback=True)
+    rep = seg.report
+    assert seg.window is not None and seg.window[0] > 4.0
+    assert seg.success and not rep.fall and not rep.lost_grasp, seg.reason
+    assert max(rep.max_slip.values()) < 0.02
+    assert rep.peak_tau_ratio <= 1.0 + 1e-9
+    assert rep.peak_average_ratio <= 1.0 + 1e-6
