@@ -1927,6 +1927,15 @@ def segment_timing(robot: Robot, path: MotionPath) -> tuple[TimingResult, bool]:
 #: :func:`connect` options of :func:`lift_off_retry`.
 LIFT_OFF_RETRY = MappingProxyType({"lifted_com_height": True, "lift_off_overshoot": 1.0})
 
+#: :func:`connect` options of :func:`lift_off_retry`'s third try: the second try's, but the
+#: lift-off at the end key pose's CoM (no ``lift_off_scan``) and twice the default IK samples.
+LIFT_OFF_THIRD = MappingProxyType({**LIFT_OFF_RETRY, "lift_off_scan": False, "samples": 41})
+
+RETRY_MAX_JOINT_STEP = 0.5
+"""[rad] largest change of an actuated joint between two IK samples of a retried lifted
+remove that :func:`planner.playback.execute_segment` accepts (the sequencer's
+``connect_max_joint_step`` default)."""
+
 
 def lift_off_retry(
     robot: Robot,
@@ -1936,33 +1945,48 @@ def lift_off_retry(
     path: MotionPath,
     max_joint_step: float = np.inf,
 ) -> tuple[MotionPath, TimingResult, bool] | None:
-    """A second try for a remove whose limb lifts off and whose ``path`` (:func:`connect`
-    with its defaults) has no duration window: the transition connected again with
-    ``LIFT_OFF_RETRY`` (the lift-off beyond the end key pose's CoM where it holds within
-    ``tau_max``, the CoM height after it a smoothstep) and :func:`segment_timing`'s window
-    for it: ``(path, timing, sustained)`` if it has one, else ``None`` (also when connecting
-    fails, or when an actuated joint of the new path changes by more than
-    ``max_joint_step`` [rad] between two IK samples, tested first:
-    :meth:`MotionPath.largest_joint_step`).
+    """More tries for a remove whose limb lifts off and whose ``path`` (:func:`connect`
+    with its defaults) has no duration window: ``(path, timing, sustained)`` of the first
+    that connects, moves no actuated joint by more than ``max_joint_step`` [rad] between two
+    IK samples (:meth:`MotionPath.largest_joint_step`, tested before the timing) and has a
+    :func:`segment_timing` window; ``None`` when none does (or ``path`` lifts nothing off).
 
-    A second try, not the default, because it changes the paths of removes that have a
-    window: measured with both on by default, the car entry's ``connect_check`` search
-    (1.0 x) spent its 50 backtracks without a plan (it finds one with the defaults, every
-    segment executed), and the 0.35 m step-ladder plan's segment 9 had [3.75, 6.31] s
-    instead of [6.56, 8] s. Used by :func:`planner.playback.execute_segment` and the
-    sequencer's ``connect_check`` (with its ``connect_max_joint_step``), which thus accept
-    the same transitions.
+    1. ``LIFT_OFF_RETRY``: the lift-off beyond the end key pose's CoM where it holds within
+       ``tau_max``, the CoM height after it a smoothstep.
+    2. ``LIFT_OFF_THIRD``: the same, but the lift-off at the end key pose's CoM, with 41 IK
+       samples. Measured on Talos' 0.35 m step-ladder plan at 1.0 x, segment 21 (the left
+       foot leaving step 1, the right foot on step 2, both hands on the rails): the second
+       try has a window ([7.38, 8] s), but its lift-off scan releases the foot 1.3 of the way
+       with the left elbow folded to -2.34 rad, and its IK samples jump back to the end key
+       pose's arm branch between sigma 0.65 and 0.70 (``arm_left_2_joint`` 1.34 rad, the
+       standing knee 0.75 rad, in 0.22 s): the spline between them puts the head 48.6 mm
+       into the right rail (the samples are clear), and in PyBullet the head hits it, the
+       left grasp is lost and the robot falls at 5.2 s. The third try jumps 0.29 rad at
+       most (0.57 with 21 samples, which have no window), keeps 4.8 mm from the bodies, has
+       the window [6.81, 8] s and executes.
+
+    Tries, not the default, because they change the paths of removes that have a window:
+    measured with the second try's options on by default, the car entry's ``connect_check``
+    search (1.0 x) spent its 50 backtracks without a plan (it finds one with the defaults,
+    every segment executed), and the 0.35 m step-ladder plan's segment 9 had [3.75, 6.31] s
+    instead of [6.56, 8] s. Used by :func:`planner.playback.execute_segment` (with
+    ``RETRY_MAX_JOINT_STEP``) and the sequencer's ``connect_check`` (with its
+    ``connect_max_joint_step``, the same by default), which thus accept the same
+    transitions.
     """
     if not path.lifted:
         return None
-    try:
-        retry = connect(robot, start, end, bodies, **LIFT_OFF_RETRY)
-    except PlannerError:
-        return None
-    if retry.largest_joint_step()[0] > max_joint_step:
-        return None
-    timing, sustained = segment_timing(robot, retry)
-    return (retry, timing, sustained) if timing.feasible else None
+    for options in (LIFT_OFF_RETRY, LIFT_OFF_THIRD):
+        try:
+            retry = connect(robot, start, end, bodies, **options)
+        except PlannerError:
+            continue
+        if retry.largest_joint_step()[0] > max_joint_step:
+            continue
+        timing, sustained = segment_timing(robot, retry)
+        if timing.feasible:
+            return retry, timing, sustained
+    return None
 
 
 @dataclass(frozen=True)
@@ -2042,6 +2066,9 @@ __all__ = [
     "AVERAGE_WINDOW",
     "FOOT_FRICTION_CONE",
     "FOOT_FRICTION_SCALE",
+    "LIFT_OFF_RETRY",
+    "LIFT_OFF_THIRD",
+    "RETRY_MAX_JOINT_STEP",
     "LiftOff",
     "MotionPath",
     "SwingPath",
@@ -2055,6 +2082,7 @@ __all__ = [
     "foot_friction",
     "hold_trajectory",
     "lift_off",
+    "lift_off_retry",
     "moving_average",
     "phase",
     "plot_knee_torques",

@@ -24,34 +24,24 @@ saturates there, so the contacts' slip grows with the duration (step ladder, tor
 foot slip 19.4 mm at 2.3 s, 19.7 mm at 2.4 s, 22 mm and the grasp missed by 41 mm at 3.5 s, a
 fall at the window's middle 5.14 s).
 
-A remove whose limb lifts off and that has no window either way is connected a second time
+A remove whose limb lifts off and that has no window either way is connected again
 (:func:`~planner.connector.lift_off_retry`: the lift-off beyond the end key pose's CoM where
-it holds within ``tau_max``, the CoM height after it a smoothstep), as the sequencer's
-``connect_check`` does.
-
-With ``lift_off_fallback`` (off by default), that second try is refused when its path jumps
-more than :data:`FALLBACK_MAX_JOINT_STEP` between two IK samples (the sequencer's
-``connect_max_joint_step`` default), and a third try connects the remove with
-:data:`LIFT_OFF_FALLBACK`: the second try's options, but the lift-off at the end key pose's
-CoM (no ``lift_off_scan``) and twice the IK samples (:func:`lift_off_tries`). Measured on
-Talos' step-ladder plan at 1.0 x with the ladder at 0.35 m, segment 21 (the left foot
-leaving step 1, right foot on step 2, both hands on the rails): the second try's lift-off
-scan releases the foot 1.3 of the way with the left elbow folded to -2.34 rad and the
-shoulder at 2.19 rad, and its IK samples jump back to the end key pose's arm branch between
-sigma 0.65 and 0.70 (``arm_left_2_joint`` 1.34 rad, the standing knee 0.75 rad, in 0.22 s of
-7.69 s). The spline between them puts the head up to 48.6 mm into the right rail (the
-planner's collision distance; the IK samples are clear); PyBullet's head hits the rail with
-~2 kN at 4.47 s, the left grasp's constraint saturates at its 156 N, the grasp is lost at
-4.55 s and the robot falls at 5.2 s (the same trajectory executes with only the head-rail
-collision filtered out of PyBullet). The third try jumps 0.29 rad at most
-(``leg_left_4_joint``, the lifted knee; 0.57 with 21 samples, which have no window: 3 s mean
-at least 1.003 ``tau_max``), its spline keeps 4.8 mm from the bodies, its window is [6.81,
-8.0] s and it executes (7.15 s: slip 2.0-2.2 mm, peak 0.93 of the instantaneous limit, 3 s
-mean 0.97-0.98 ``tau_max``). With it that plan executes 27 of 27 segments (segments 0-20
-bit for bit; 22-26 with the same outcomes but not the same bits, PyBullet's state carrying
-over from segment 21: segment 25's slip 8.8 instead of 9.0 mm). No other segment of that
-plan reaches the second try; the 0.6 x plan's two foot removes and the car entry's
-left-foot remove (without ``connect_check``) reach it and get no window from either try.
+it holds within ``tau_max``, the CoM height after it a smoothstep; else the lift-off at the
+end key pose's CoM with 41 IK samples), refusing paths that move a joint more than
+:data:`~planner.connector.RETRY_MAX_JOINT_STEP` between two IK samples, as the sequencer's
+``connect_check`` does. Measured on Talos' step-ladder plan at 1.0 x with the ladder at
+0.35 m, segment 21 (the left foot leaving step 1): the second try's path jumps 1.34 rad
+(``arm_left_2_joint``) between two samples, and the spline between them puts the head
+48.6 mm into the right rail; PyBullet's head hits the rail with ~2 kN at 4.47 s, the left
+grasp's constraint saturates at its 156 N, the grasp is lost at 4.55 s and the robot falls
+at 5.2 s (the same trajectory executes with only the head-rail collision filtered out of
+PyBullet). The third try jumps 0.29 rad at most, its window is [6.81, 8.0] s and it
+executes (7.15 s: slip 2.0-2.2 mm, peak 0.93 of the instantaneous limit, 3 s mean
+0.97-0.98 ``tau_max``): that plan executes 27 of 27 segments (segments 0-20 bit for bit as
+with the second try alone; 22-26 with the same outcomes, PyBullet's state carrying over from
+segment 21: segment 25's slip 8.8 instead of 9.0 mm). No other segment of that plan reaches
+these tries; the 0.6 x plan's two foot removes and the car entry's left-foot remove
+(without ``connect_check``) reach them and get no window from either.
 
 ``connect_options`` are passed to :func:`~planner.connector.connect` (e.g. its
 ``approach_distance``); the defaults are the connector's (with ``connect_options``, no second
@@ -65,10 +55,9 @@ from __future__ import annotations
 import itertools
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from types import MappingProxyType
 
 from planner.connector import (
-    LIFT_OFF_RETRY,
+    RETRY_MAX_JOINT_STEP,
     MotionPath,
     TimedPath,
     TimingResult,
@@ -82,17 +71,6 @@ from planner.exceptions import InvalidInput, PlannerError
 from planner.executor import ExecutionReport, Executor
 from planner.robot import Robot
 from planner.state import RobotState
-
-#: :func:`~planner.connector.connect` options of the third try for a lifted remove
-#: (``execute_segment(lift_off_fallback=True)``, module docstring): those of
-#: :func:`~planner.connector.lift_off_retry`, the lift-off at the end key pose's CoM, twice
-#: the connector's default IK samples.
-LIFT_OFF_FALLBACK = MappingProxyType({**LIFT_OFF_RETRY, "lift_off_scan": False, "samples": 41})
-
-FALLBACK_MAX_JOINT_STEP = 0.5
-"""[rad] largest change of an actuated joint between two IK samples of a lifted remove's
-second or third try with ``lift_off_fallback`` (the sequencer's ``connect_max_joint_step``
-default)."""
 
 
 @dataclass(frozen=True)
@@ -151,7 +129,6 @@ def execute_segment(
     connect_options: Mapping | None = None,
     sustained_margin: float = 0.05,
     timed: TimedPath | None = None,
-    lift_off_fallback: bool = False,
 ) -> SegmentResult:
     """Connect, time and execute the motion from key pose ``a`` to ``b`` (module docstring).
 
@@ -171,9 +148,6 @@ def execute_segment(
             (:class:`~planner.connector.TimedPath`, the sequencer's ``connect_check``):
             used instead of connecting and timing it again. It cannot be combined with
             ``connect_options`` (its path was made without them).
-        lift_off_fallback: a lifted remove without a window gets a second try without joint
-            jumps, else a third one (module docstring, :func:`lift_off_tries`); off: the
-            second try as :func:`~planner.connector.lift_off_retry` returns it.
 
     Raises:
         InvalidInput: both ``timed`` and ``connect_options`` are given.
@@ -191,10 +165,7 @@ def execute_segment(
             return SegmentResult(a.phase, b.phase, b.target_limb, None, 0.0, False, msg, planned)
         timing, sustained = segment_timing(robot, path)
         if not timing.feasible and not connect_options:  # a lifted remove: a second try
-            if lift_off_fallback:
-                again = lift_off_tries(robot, a, b, bodies, path)
-            else:
-                again = lift_off_retry(robot, a, b, bodies, path)
+            again = lift_off_retry(robot, a, b, bodies, path, RETRY_MAX_JOINT_STEP)
             if again is not None:
                 path, timing, sustained = again
     window = (float(timing.t_min), float(timing.t_max)) if timing.feasible else None
@@ -209,33 +180,6 @@ def execute_segment(
         a.phase, b.phase, b.target_limb, window, duration, ok, reason, planned, report, path,
         timing,
     )  # fmt: skip
-
-
-def lift_off_tries(
-    robot: Robot,
-    a: RobotState,
-    b: RobotState,
-    bodies: Sequence,
-    path: MotionPath,
-    max_joint_step: float = FALLBACK_MAX_JOINT_STEP,
-) -> tuple[MotionPath, TimingResult, bool] | None:
-    """The second and third tries for the lifted remove ``a -> b`` whose ``path`` (the
-    connector's defaults) has no window (module docstring): ``(path, timing, sustained)`` of
-    :func:`~planner.connector.lift_off_retry` if it has a window and no actuated joint jumps
-    more than ``max_joint_step`` [rad] between two IK samples, else of the remove connected
-    with :data:`LIFT_OFF_FALLBACK` under the same two conditions, else ``None`` (also when
-    ``path`` does not lift off or the third connection fails)."""
-    again = lift_off_retry(robot, a, b, bodies, path, max_joint_step)
-    if again is not None or not path.lifted:
-        return again
-    try:
-        third = connect(robot, a, b, bodies, **LIFT_OFF_FALLBACK)
-    except PlannerError:
-        return None
-    if third.largest_joint_step()[0] > max_joint_step:
-        return None
-    timing, sustained = segment_timing(robot, third)
-    return (third, timing, sustained) if timing.feasible else None
 
 
 def _no_connect_options(connect_options: Mapping | None) -> None:
@@ -295,11 +239,4 @@ def execute_states(
     return tuple(out)
 
 
-__all__ = [
-    "FALLBACK_MAX_JOINT_STEP",
-    "LIFT_OFF_FALLBACK",
-    "SegmentResult",
-    "execute_segment",
-    "execute_states",
-    "lift_off_tries",
-]
+__all__ = ["SegmentResult", "execute_segment", "execute_states"]

@@ -173,7 +173,7 @@ class SequencerConfig:
             :func:`~planner.connector.segment_timing` finds a duration window within the
             instantaneous and 3 s average torque limits and the contact limits (what
             ``brlv-plan --execute`` executes; a lifted remove without one gets
-            :func:`~planner.connector.lift_off_retry`'s second try). A remove without one
+            :func:`~planner.connector.lift_off_retry`'s further tries). A remove without one
             fails (backtrack), a
             reach without one is a failed candidate, a suspend without one is replaced by
             the reach state itself (no motion). The path must also not jump: no actuated

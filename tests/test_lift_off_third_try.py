@@ -1,6 +1,7 @@
-"""A foot leaving a lower tread whose second try jumps between IK branches: the playback's
-third try (``execute_segment(lift_off_fallback=True)``, :func:`planner.playback.lift_off_tries`)
-executes it in PyBullet within the motors' limits."""
+"""A foot leaving a lower tread whose second try jumps between IK branches: the connector's
+third try (:func:`planner.connector.lift_off_retry` with a joint-step limit, as
+:func:`planner.playback.execute_segment` and the sequencer's ``connect_check`` call it)
+executes in PyBullet within the motors' limits."""
 
 from __future__ import annotations
 
@@ -10,9 +11,15 @@ import numpy as np
 from state_files import talos_states
 
 from planner.collision import CollisionChecker
-from planner.connector import connect, lift_off_retry, segment_timing
+from planner.connector import (
+    LIFT_OFF_THIRD,
+    RETRY_MAX_JOINT_STEP,
+    connect,
+    lift_off_retry,
+    segment_timing,
+)
 from planner.executor import Executor
-from planner.playback import FALLBACK_MAX_JOINT_STEP, LIFT_OFF_FALLBACK, execute_segment
+from planner.playback import execute_segment
 
 #: Key poses 21 and 22 of the step-ladder plan at torque scale 1.0 with the ladder at 0.35 m
 #: (``brlv-plan --scene step_ladder --torque-scale 1.0 --scene-param base_distance=0.35
@@ -50,9 +57,10 @@ def _deepest(path) -> float:
 def test_the_second_try_passes_the_head_through_the_rail():
     """The connector's paths: its default has no window; its second try has one, but its IK
     samples jump 1.34 rad (``arm_left_2_joint``) between two samples and the spline between
-    them puts the head 4.9 cm into the right rail (the IK samples are clear), so the lift-off
-    tries refuse it; the third try moves no joint more than 0.5 rad between samples (0.29) and
-    its spline stays clear of the bodies (4.8 mm)."""
+    them puts the head 4.9 cm into the right rail (the IK samples are clear). With the joint
+    step limit the retry refuses it and returns the third try, which moves no joint more than
+    0.5 rad between samples (0.29), has a window and whose spline stays clear of the bodies
+    (4.8 mm)."""
     robot, bodies, a, b = problem()
     path = default_path()
     assert path.lifted == ("left_foot",)
@@ -61,10 +69,14 @@ def test_the_second_try_passes_the_head_through_the_rail():
     assert second is not None and second[1].feasible
     assert second[0].largest_joint_step()[0] > 1.0
     assert _deepest(second[0]) < -0.03
-    assert lift_off_retry(robot, a, b, bodies, path, FALLBACK_MAX_JOINT_STEP) is None
-    third = connect(robot, a, b, bodies, **LIFT_OFF_FALLBACK)
-    assert third.largest_joint_step()[0] <= FALLBACK_MAX_JOINT_STEP
-    assert _deepest(third) > 0.0
+    third = lift_off_retry(robot, a, b, bodies, path, RETRY_MAX_JOINT_STEP)
+    assert third is not None and third[1].feasible
+    assert third[0].largest_joint_step()[0] <= RETRY_MAX_JOINT_STEP
+    assert third[0].lift_off_fraction == 1.0
+    assert _deepest(third[0]) > 0.0
+    # the same path as connecting with the third try's options directly
+    direct = connect(robot, a, b, bodies, **LIFT_OFF_THIRD)
+    assert np.array_equal(np.asarray(direct.q_samples), np.asarray(third[0].q_samples))
 
 
 def test_the_foot_leaves_step_1_with_the_third_try():
@@ -74,7 +86,7 @@ def test_the_foot_leaves_step_1_with_the_third_try():
     head hits the rail at 4.5 s, the left grasp is lost and the robot falls at 5.2 s.)"""
     robot, bodies, a, b = problem()
     with Executor(robot, bodies) as ex:
-        seg = execute_segment(ex, robot, a, b, bodies, lift_off_fallback=True)
+        seg = execute_segment(ex, robot, a, b, bodies)
     rep = seg.report
     assert seg.window is not None and seg.window[0] > 4.0
     assert seg.success and not rep.fall and not rep.lost_grasp, seg.reason
