@@ -24,10 +24,11 @@ test: $(STAMP)
 	$(BIN)/pytest -q -n auto --dist loadfile
 
 ## the slow tests: the long fuzz run of the env (1,000 random actions per id; ~15 min) and
-## Talos' whole car entry planned with the connect check and executed in PyBullet (~6 min)
+## Talos' whole car entry planned with the connect check and executed in PyBullet (~6 min),
+## Talos' 2-step step ladder (0.35 m, 1.0 x) planned and executed in PyBullet (~5 min)
 test-slow: $(STAMP)
 	BRLV_FUZZ_STEPS=1000 $(BIN)/pytest -q tests/test_env.py -k random_actions
-	BRLV_SLOW=1 $(BIN)/pytest -q tests/test_car_entry_execution.py
+	BRLV_SLOW=1 $(BIN)/pytest -q tests/test_car_entry_execution.py tests/test_step_ladder_execution.py
 
 lint: $(STAMP)
 	$(BIN)/ruff check .
