@@ -349,6 +349,19 @@ def step_ladder(
 
 
 # -- vertical ladder ---------------------------------------------------------------------------
+def _rung_cop_half_length(value: float | None, contact_half_size: float) -> float:
+    """A rung foothold's CoP half length across the rung [m] (contact x): ``value``, or
+    ``contact_half_size`` when ``None``; positive and finite."""
+    if value is None:
+        return float(contact_half_size)
+    if isinstance(value, bool) or not isinstance(value, int | float | np.floating | np.integer):
+        raise InvalidInput("rung_cop_half_length", value, "must be a number or None")
+    v = float(value)
+    if not math.isfinite(v) or v <= 0:
+        raise InvalidInput("rung_cop_half_length", value, "must be positive and finite")
+    return v
+
+
 def vertical_ladder(
     rung_spacing: float = 0.2,
     n_rungs: int = 20,
@@ -368,6 +381,7 @@ def vertical_ladder(
     mu: float = 0.3,
     mu_z: float = 0.1,
     contact_half_size: float = 0.05,
+    rung_cop_half_length: float | None = None,
 ) -> Scene:
     """The paper's vertical ladder (Figs. 8-9): 90 deg, cylindrical rungs every 0.2 m.
 
@@ -385,6 +399,17 @@ def vertical_ladder(
     (along contact x, toward the robot), the rung under the ball of the foot: with the sole
     centred on rung ``k`` Talos' ankle and shin sit right under rung ``k + 1`` (measured: ankle
     8 mm into rung 2 with the sole 5 cm above rung 1), and no foot reached rung 1 or 2.
+
+    Rung footholds' CoP region: ``rung_cop_half_length`` [m] is its half length ``l_x``
+    across the rung (contact x, centred on the sole centre; ``None``: ``contact_half_size``,
+    the paper's square patch); ``l_y`` along the rung stays ``contact_half_size``. A rigid
+    rung touches the sole along one line, ``foot_setback`` in front of the sole centre, so
+    the only physically realizable CoP is on that line: the default patch lets the planner put
+    it up to ``foot_setback + l_x`` behind the rung, over air (measured, G1 at 0.40 m: every
+    loaded rung foothold's planned CoP 40-100 mm behind the rung, PyBullet's contact points
+    on the rung line, the robot falls as soon as a foot stands on a rung). The realizable
+    model is ``foot_setback = 0`` (the sole centred on the rung) with a few millimetres of
+    ``rung_cop_half_length``; ``foot_setback`` must not exceed it (the rung inside the patch).
 
     Stances: ``start`` (on the floor in front of the ladder) and ``balance`` (right foot on
     ``rung1/right/b``, hands on the rung nearest ``balance_hand_height`` above it, grasp ``h``).
@@ -406,17 +431,19 @@ def vertical_ladder(
         raise InvalidInput("n_rungs", n_rungs, "must be an integer >= 2")
     if not 1 <= climb_steps < n_rungs:
         raise InvalidInput("climb_steps", climb_steps, f"must be in [1, {n_rungs - 1}]")
-    if not 0.0 <= foot_setback <= contact_half_size:
+    rung_lx = _rung_cop_half_length(rung_cop_half_length, contact_half_size)
+    if not 0.0 <= foot_setback <= rung_lx:
         raise InvalidInput(
             "foot_setback",
             foot_setback,
-            "must be in [0, contact_half_size]: the rung under the CoP",
+            f"must be in [0, rung_cop_half_length = {rung_lx}]: the rung inside the CoP region",
         )
     if max(foot_y, hand_y) + 0.02 > rail_y - rail_radius:
         raise InvalidInput("rail_y", rail_y, "rails must clear the foot and hand candidates")
     b = _Builder()
     feet = foot_limits(mu, mu_z, contact_half_size)
     hands = hand_limits(mu, mu_z, contact_half_size)
+    rung_feet = feet if rung_lx == feet.l_x else replace(feet, l_x=rung_lx)
     _floor(b, (0.0,), feet)
     z_top = n_rungs * rung_spacing
     for side, sgn in _SIDES:
@@ -459,7 +486,7 @@ def vertical_ladder(
                     p,
                     R,
                     (rung_radius, 0.08),
-                    feet,
+                    rung_feet,
                     r,
                     variant=v,
                     limb_offset=(-foot_setback, 0.0),

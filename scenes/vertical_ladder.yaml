@@ -4,7 +4,8 @@ name: vertical_ladder
 seed: null
 params: {rung_spacing: 0.2, n_rungs: 20, ladder_distance: 0.45, rung_radius: 0.02, rail_y: 0.25, rail_radius: 0.025,
   rail_extension: 1.0, foot_y: 0.1, hand_y: 0.15, foot_tilt_deg: 15.0, hand_tilt_deg: 45.0, foot_setback: 0.05,
-  climb_steps: 5, balance_hand_height: 1.05, mu: 0.3, mu_z: 0.1, contact_half_size: 0.05}
+  climb_steps: 5, balance_hand_height: 1.05, mu: 0.3, mu_z: 0.1, contact_half_size: 0.05,
+  rung_cop_half_length: null}
 planner: {alpha: 1.4, beta: 1.0, gamma: 1.0, torque_scale: 0.7}
 target_direction: [0.0, 0.0, 1.0]
 goal: {height: 1.0}

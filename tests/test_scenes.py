@@ -305,6 +305,54 @@ def test_vertical_ladder_rejects_a_setback_beyond_the_cop_region():
         make_scene("vertical_ladder", foot_setback=0.06)
 
 
+def test_vertical_ladder_rung_cop_half_length_defaults_to_the_square_patch(vladder):
+    """Without ``rung_cop_half_length`` every foothold's TFM limits are the floor's (l_x =
+    l_y = contact_half_size), as before the option existed."""
+    floor = vladder.candidate("floor/left/0").limits
+    for k in (1, 7, 20):
+        for v in "abc":
+            lim = vladder.candidate(f"rung{k}/right/{v}").limits
+            assert lim.to_dict() == floor.to_dict()
+            assert lim.l_x == lim.l_y == vladder.params["contact_half_size"]
+
+
+def test_vertical_ladder_rung_cop_half_length_narrows_only_the_rung_footholds():
+    """The realizable rung foothold: sole centred on the rung (foot_setback 0), CoP within
+    5 mm of it across the rung (contact x); l_y, the floor and the hands keep the patch."""
+    sc = make_scene("vertical_ladder", foot_setback=0.0, rung_cop_half_length=0.005)
+    ref = make_scene("vertical_ladder")
+    for k in (1, 5):
+        for side in ("left", "right"):
+            for v in "abc":
+                c = sc.candidate(f"rung{k}/{side}/{v}")
+                assert c.limits.l_x == pytest.approx(0.005)
+                assert c.limits.l_y == pytest.approx(0.05)
+                np.testing.assert_allclose(c.limb_position, c.position)  # on the rung
+                C, d = c.limits.inequalities()
+                for cop_x, inside in ((0.0045, True), (-0.0045, True), (0.0055, False)):
+                    w = np.array([0.0, 0.0, 100.0, 0.0, -cop_x * 100.0, 0.0])  # CoP [m]
+                    assert bool(np.all(C @ w <= d + 1e-12)) is inside, (c.name, cop_x)
+    for name in ("floor/left/0", "rung5/right_hand/h"):
+        assert sc.candidate(name).limits.to_dict() == ref.candidate(name).limits.to_dict()
+
+
+@pytest.mark.parametrize(
+    ("params", "field"),
+    [
+        ({"foot_setback": 0.02, "rung_cop_half_length": 0.01}, "foot_setback"),
+        ({"foot_setback": 0.0, "rung_cop_half_length": 0.0}, "rung_cop_half_length"),
+        ({"foot_setback": 0.0, "rung_cop_half_length": -0.01}, "rung_cop_half_length"),
+        ({"foot_setback": 0.0, "rung_cop_half_length": float("inf")}, "rung_cop_half_length"),
+        ({"foot_setback": 0.0, "rung_cop_half_length": True}, "rung_cop_half_length"),
+    ],
+)
+def test_vertical_ladder_rejects_a_rung_outside_the_rung_cop_region(params, field):
+    """The rung must lie inside the rung footholds' CoP region (foot_setback <=
+    rung_cop_half_length), which must be positive and finite: errors name the field."""
+    with pytest.raises(InvalidInput, match=field):
+        make_scene("vertical_ladder", **params)
+
+
 def test_vertical_ladder_hand_grasps_on_rungs(vladder):
     """Rung grasps: on the rung surface, contact x along the rung, z toward the robot."""
     grasps = [c for c in vladder.candidates if "_hand/" in c.name]
