@@ -410,6 +410,16 @@ def vertical_ladder(
     on the rung line, the robot falls as soon as a foot stands on a rung). The realizable
     model is ``foot_setback = 0`` (the sole centred on the rung) with a few millimetres of
     ``rung_cop_half_length``; ``foot_setback`` must not exceed it (the rung inside the patch).
+    Measured with it (G1, 5 mm, torque scale 0.7; states / backtracks / plan time, segments
+    executed in PyBullet): 0.40 m 73 / 7 / 15 s, 51 of 72 (default footholds: 21 of 69),
+    PyBullet's CoP on the rung line (0.0 mm); 0.35 m 70 / 23 / 32 s, 37 of 69; 0.42 m 91 /
+    23 / 28 s, 45 of 90; 0.38 m backtrack budget at 43 states; 10 mm at 0.40 m: 41 of 69. Most
+    failures are foot swings without a duration window (no wrenches within the contact
+    limits along the path; at 0.40 m segment 19 times only with l_x >= 5 cm on the rung
+    footholds, segment 10 not even with 8 cm). Talos does
+    not climb with it (sole centred; 0.2 m rung spacing: only the hands move, state budget;
+    0.25 m: the same, backtrack budget; 0.30 m: the right foot reaches rung 2, the left never
+    leaves the floor, backtrack budget at 19 states).
 
     Stances: ``start`` (on the floor in front of the ladder) and ``balance`` (right foot on
     ``rung1/right/b``, hands on the rung nearest ``balance_hand_height`` above it, grasp ``h``).
