@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from functools import cache
 from pathlib import Path
 
 from planner.plan_io import FORMAT, plan_from_dict
@@ -28,3 +29,20 @@ def talos_states(name: str, torque_scale: float = 1.0) -> tuple[Robot, tuple[Rob
         "states": records if isinstance(records, list) else [records],
     }
     return robot, plan_from_dict(d).states
+
+
+#: Key poses 21 and 22 of the step-ladder plan at torque scale 1.0 with the ladder at 0.35 m
+#: (``brlv-plan --scene step_ladder --torque-scale 1.0 --scene-param base_distance=0.35
+#: --lift-off-check``): the left foot leaves step 1 (right foot on step 2, both hands on the
+#: rails); the remove key pose's CoM is 8 cm further forward and 15 cm higher.
+LEFT_FOOT_OFF_STEP1 = "step_ladder_left_foot_off_step1.json"
+
+
+@cache
+def left_foot_off_step1() -> tuple[Robot, tuple, RobotState, RobotState]:
+    """``(robot, bodies, a, b)``: Talos at 1.0 x, the 0.35 m step ladder's bodies and the
+    key poses of :data:`LEFT_FOOT_OFF_STEP1`."""
+    from scenes import make_scene
+
+    robot, (a, b) = talos_states(LEFT_FOOT_OFF_STEP1)
+    return robot, make_scene("step_ladder", base_distance=0.35).bodies, a, b

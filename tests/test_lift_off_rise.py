@@ -9,7 +9,7 @@ from functools import cache
 
 import numpy as np
 import pinocchio as pin
-from state_files import talos_states
+from state_files import left_foot_off_step1
 
 from planner.connector import (
     LIFT_OFF_FRACTIONS,
@@ -24,19 +24,7 @@ from planner.connector import (
     segment_timing,
 )
 
-#: Key poses 21 and 22 of the step-ladder plan at torque scale 1.0 with the ladder at 0.35 m
-#: (``brlv-plan --scene step_ladder --torque-scale 1.0 --scene-param base_distance=0.35
-#: --lift-off-check``): the left foot leaves step 1 (right foot on step 2, both hands on
-#: the rails); the remove key pose's CoM is 8 cm further forward and 15 cm higher.
-STATES = "step_ladder_left_foot_off_step1.json"
-
-
-@cache
-def problem():
-    from scenes import make_scene
-
-    robot, (a, b) = talos_states(STATES)
-    return robot, make_scene("step_ladder", base_distance=0.35).bodies, a, b
+problem = left_foot_off_step1
 
 
 @cache
