@@ -1029,18 +1029,16 @@ def connect(
     def solve(x, *seeds):
         """The IK from the first seed that converges (else the smallest contact error)."""
         cs, com = tasks(x)
-        wk = dict(kw)
-        if "z" in rise and x > rel:
-            wk["com_weights"] = (1.0, 1.0, 1.0)
+        # lifted_com_height after the release: the CoM task on all three axes
+        axes = {"com_weights": (1.0, 1.0, 1.0)} if "z" in rise and x > rel else {}
         best, error = None, None
         for q_init in seeds:
             try:
-                ik = solve_ik(robot, cs, com, q_init, bodies, **wk)
+                ik = solve_ik(robot, cs, com, q_init, bodies, **kw, **axes)
                 if not ik.converged:  # finish with the plain IK (damping: slow near singularities)
                     ik = solve_ik(
-                        robot, cs, com, ik.q, bodies, max_iterations=ik_iterations,
-                        com_weights=wk.get("com_weights", (1.0, 1.0, 0.0)),
-                    )  # fmt: skip
+                        robot, cs, com, ik.q, bodies, max_iterations=ik_iterations, **axes
+                    )
             except PlannerError as e:  # e.g. a target out of reach from this seed's hip
                 error = e
                 continue
@@ -1933,8 +1931,8 @@ LIFT_OFF_THIRD = MappingProxyType({**LIFT_OFF_RETRY, "lift_off_scan": False, "sa
 
 RETRY_MAX_JOINT_STEP = 0.5
 """[rad] largest change of an actuated joint between two IK samples of a retried lifted
-remove that :func:`planner.playback.execute_segment` accepts (the sequencer's
-``connect_max_joint_step`` default)."""
+remove that :func:`planner.playback.execute_segment` accepts (also the default of the
+sequencer's ``connect_max_joint_step``)."""
 
 
 def lift_off_retry(

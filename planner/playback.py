@@ -164,7 +164,7 @@ def execute_segment(
             msg = f"connect: {e}"
             return SegmentResult(a.phase, b.phase, b.target_limb, None, 0.0, False, msg, planned)
         timing, sustained = segment_timing(robot, path)
-        if not timing.feasible and not connect_options:  # a lifted remove: a second try
+        if not timing.feasible and not connect_options:  # a lifted remove: more tries
             again = lift_off_retry(robot, a, b, bodies, path, RETRY_MAX_JOINT_STEP)
             if again is not None:
                 path, timing, sustained = again

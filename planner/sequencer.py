@@ -54,6 +54,7 @@ import pinocchio as pin
 from planner.brlv import compute_brlv
 from planner.connector import (
     LIFT_OFF_FRACTIONS,
+    RETRY_MAX_JOINT_STEP,
     TimedPath,
     connect,
     lift_off,
@@ -218,7 +219,7 @@ class SequencerConfig:
     lift_off_check: bool = False
     skip_failed_removes: bool = False
     connect_check: bool = False
-    connect_max_joint_step: float = 0.5
+    connect_max_joint_step: float = RETRY_MAX_JOINT_STEP
 
 
 def sequencer_config_from_dict(data: dict) -> SequencerConfig:
@@ -530,7 +531,7 @@ class _Sequencer:
                 timing, sustained = segment_timing(self.robot, path)
                 ok = timing.feasible
                 why = f"no duration window for the {b.phase} ({timing.limit_above or 'contact'})"
-                if not ok:  # a lifted remove: the connector's second try
+                if not ok:  # a lifted remove: the connector's further tries
                     again = lift_off_retry(
                         self.robot, a, b, self.bodies, path, self.cfg.connect_max_joint_step
                     )

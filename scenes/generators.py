@@ -356,10 +356,7 @@ def _rung_cop_half_length(value: float | None, contact_half_size: float) -> floa
         return float(contact_half_size)
     if isinstance(value, bool) or not isinstance(value, int | float | np.floating | np.integer):
         raise InvalidInput("rung_cop_half_length", value, "must be a number or None")
-    v = float(value)
-    if not math.isfinite(v) or v <= 0:
-        raise InvalidInput("rung_cop_half_length", value, "must be positive and finite")
-    return v
+    return _positive("rung_cop_half_length", value)
 
 
 def vertical_ladder(
