@@ -180,6 +180,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from types import MappingProxyType
+from typing import NamedTuple
 
 import coal
 import numpy as np
@@ -190,7 +191,7 @@ from planner.brlv import BRLV
 from planner.collision import body_shape, distance_request, robot_shapes
 from planner.contact import FRICTION_CONES, ContactState
 from planner.exceptions import InfeasibleStance, InvalidInput, NoSolutionFound, PlannerError
-from planner.ik import solve_ik
+from planner.ik import collision_checker, solve_ik, touched_bodies
 from planner.robot import Robot, load_robot
 from planner.state import RobotState
 from planner.statics import (
@@ -762,6 +763,37 @@ def _loaded(state: RobotState, limb: str) -> bool:
     return not (state.phase == "reach" and state.target_limb == limb)
 
 
+SPLINE_POINTS = 4
+"""Configurations :meth:`MotionPath.spline_clearance` checks between two IK samples."""
+
+SPLINE_PENETRATION = 0.02
+"""[m] deepest penetration of the joint spline between IK samples
+(:meth:`MotionPath.spline_clearance`) that :func:`lift_off_retry` accepts with
+:func:`planner.playback.execute_segment`'s settings (also the default of the sequencer's
+``connect_max_penetration``). Measured on the paths the executed plans are played back on
+(Talos' 0.35 m step ladder, 27 segments; the car entry with ``connect_check``, 36; the G1's
+step ladder, 30; all executed to the end in PyBullet): the deepest is 10.9 mm (the step
+ladder's segment 18, the left forearm into the left rail it holds at 0.48, a 0.83 rad joint
+step), then 5.3 mm (segment 9, the head into step 6), every other one within 1 mm; the
+lift-off try that made segment 21 fall went 48.6 mm into the rail."""
+
+
+class SplineClearance(NamedTuple):
+    """Smallest distance of a path's joint spline between its IK samples.
+
+    Attributes:
+        value: signed distance [m] (negative: penetration; ``inf``: nothing within 5 cm).
+        sigma: path parameter where it occurs (``nan`` with ``inf``).
+        link: robot link involved.
+        other: the scene body's name or the other robot link.
+    """
+
+    value: float
+    sigma: float
+    link: str
+    other: str
+
+
 @dataclass(frozen=True)
 class MotionPath:
     """The whole-body path of a transition, before timing.
@@ -815,6 +847,49 @@ class MotionPath:
         j = int(np.argmax(steps.max(axis=0)))
         return float(steps[:, j].max()), str(m.names[j + 2])  # 1-DoF joints after the base
 
+    def spline_clearance(
+        self, bodies: Sequence = (), points: int = SPLINE_POINTS
+    ) -> SplineClearance:
+        """The smallest signed distance [m] of the joint spline *between* its IK samples.
+
+        The IK keeps each sample clear (to ``-clearance_tol``, 1 mm), but not the spline
+        joining them: where consecutive samples lie on different IK branches the spline
+        cuts through whatever lies between (measured on the 0.35 m step-ladder plan's
+        segment 21, second lift-off try: samples clear, the spline 48.6 mm into the rail).
+        Checked at ``points`` values of ``sigma`` evenly inside each interval, against
+        ``bodies`` and the robot itself, with the IK's exemptions: the distal shapes of
+        the held contacts, and of the swing limb at its target, are not checked against
+        the bodies within 10 mm of their contact regions (:func:`planner.ik.touched_bodies`).
+
+        Args:
+            bodies: the scene bodies the path was connected among (the same objects).
+            points: configurations checked per interval between two IK samples (>= 1).
+
+        Returns:
+            The smallest distance [m] (``inf`` if nothing is within 5 cm), where
+            (``sigma``) and which pair (:class:`SplineClearance`).
+        """
+        if points < 1:
+            raise InvalidInput("points", points, "must be >= 1")
+        checker = collision_checker(self._robot, bodies)
+        held = list(self.contacts)
+        if self.swing is not None:
+            held.append(self.end.contact(self.swing.limb))
+        ignore = touched_bodies(checker, tuple(held), 0.01)
+        m, d = self._model, checker.work_data
+        u = np.arange(1, points + 1) / (points + 1)
+        sig = (self.sigma[:-1, None] + u[None] * np.diff(self.sigma)[:, None]).ravel()
+        best, at = np.inf, None
+        for x in sig:
+            pin.forwardKinematics(m, d, self.q(float(x)))
+            dist = checker.smallest_distance(d, ignore, 0.05)
+            if dist < best:
+                best, at = dist, float(x)
+        if at is None:
+            return SplineClearance(np.inf, float("nan"), "", "")
+        worst = checker.min_clearance(self.q(at), ignore)
+        return SplineClearance(float(worst.value), at, worst.link, worst.other)
+
     def q(self, sigma: float) -> np.ndarray:
         """Configuration (nq,) at path parameter ``sigma`` in [0, 1]."""
         v = self._spline(float(np.clip(sigma, 0.0, 1.0)))
@@ -847,6 +922,7 @@ class MotionPath:
         return a * b + a * (1.0 - b) * down + (1.0 - a) * b * sigma
 
     _model: object = field(default=None, repr=False, compare=False)
+    _robot: Robot | None = field(default=None, repr=False, compare=False)
     #: Path parameter at which released contacts carry no load and their limbs lift off
     #: (1: held to the end, the end key pose keeps the limb on its contact).
     release: float = 1.0
@@ -1117,6 +1193,7 @@ def connect(
         build_time=time.perf_counter() - t0,
         _spline=sp,
         _model=m,
+        _robot=robot,
         release=rel,
         lifted=tuple(lifts),
         lift_off_fraction=frac,
@@ -1935,6 +2012,33 @@ remove that :func:`planner.playback.execute_segment` accepts (also the default o
 sequencer's ``connect_max_joint_step``)."""
 
 
+def path_defect(
+    path: MotionPath,
+    bodies: Sequence = (),
+    max_joint_step: float = np.inf,
+    max_penetration: float = np.inf,
+) -> str:
+    """Why ``path`` would not be followed as planned, or ``""``: an actuated joint moves
+    more than ``max_joint_step`` [rad] between two IK samples
+    (:meth:`MotionPath.largest_joint_step`), or the joint spline between them goes deeper
+    than ``max_penetration`` [m] into ``bodies`` or the robot itself
+    (:meth:`MotionPath.spline_clearance`; not computed when ``inf``). The cheap joint-step
+    test comes first; both come before any timing."""
+    jump, joint = path.largest_joint_step()
+    if jump > max_joint_step:
+        return f"jumps {jump:.2f} rad ({joint}) between IK samples"
+    if max_penetration < np.inf:
+        gap = path.spline_clearance(bodies)
+        if gap.value < -max_penetration:
+            how = (
+                f"goes {-gap.value * 1e3:.1f} mm into"
+                if gap.value < 0
+                else (f"comes within {gap.value * 1e3:.1f} mm of")
+            )
+            return f"{how} {gap.other} ({gap.link}) between IK samples (sigma {gap.sigma:.2f})"
+    return ""
+
+
 def lift_off_retry(
     robot: Robot,
     start: RobotState,
@@ -1942,11 +2046,13 @@ def lift_off_retry(
     bodies: Sequence,
     path: MotionPath,
     max_joint_step: float = np.inf,
+    max_penetration: float = np.inf,
 ) -> tuple[MotionPath, TimingResult, bool] | None:
     """More tries for a remove whose limb lifts off and whose ``path`` (:func:`connect`
     with its defaults) has no duration window: ``(path, timing, sustained)`` of the first
-    that connects, moves no actuated joint by more than ``max_joint_step`` [rad] between two
-    IK samples (:meth:`MotionPath.largest_joint_step`, tested before the timing) and has a
+    that connects, has no :func:`path_defect` (no actuated joint moving more than
+    ``max_joint_step`` [rad] between two IK samples, the joint spline no deeper than
+    ``max_penetration`` [m] in a body or the robot; tested before the timing) and has a
     :func:`segment_timing` window; ``None`` when none does (or ``path`` lifts nothing off).
 
     1. ``LIFT_OFF_RETRY``: the lift-off beyond the end key pose's CoM where it holds within
@@ -1961,15 +2067,16 @@ def lift_off_retry(
        into the right rail (the samples are clear), and in PyBullet the head hits it, the
        left grasp is lost and the robot falls at 5.2 s. The third try jumps 0.29 rad at
        most (0.57 with 21 samples, which have no window), keeps 4.8 mm from the bodies, has
-       the window [6.81, 8] s and executes.
+       the window [6.81, 8] s and executes. Either test alone refuses the second try.
 
     Tries, not the default, because they change the paths of removes that have a window:
     measured with the second try's options on by default, the car entry's ``connect_check``
     search (1.0 x) spent its 50 backtracks without a plan (it finds one with the defaults,
     every segment executed), and the 0.35 m step-ladder plan's segment 9 had [3.75, 6.31] s
     instead of [6.56, 8] s. Used by :func:`planner.playback.execute_segment` (with
-    ``RETRY_MAX_JOINT_STEP``) and the sequencer's ``connect_check`` (with its
-    ``connect_max_joint_step``, the same by default), which thus accept the same
+    ``RETRY_MAX_JOINT_STEP`` and ``SPLINE_PENETRATION``) and the sequencer's
+    ``connect_check`` (with its ``connect_max_joint_step`` and
+    ``connect_max_penetration``, the same by default), which thus accept the same
     transitions.
     """
     if not path.lifted:
@@ -1979,7 +2086,7 @@ def lift_off_retry(
             retry = connect(robot, start, end, bodies, **options)
         except PlannerError:
             continue
-        if retry.largest_joint_step()[0] > max_joint_step:
+        if path_defect(retry, bodies, max_joint_step, max_penetration):
             continue
         timing, sustained = segment_timing(robot, retry)
         if timing.feasible:
@@ -2067,8 +2174,11 @@ __all__ = [
     "LIFT_OFF_RETRY",
     "LIFT_OFF_THIRD",
     "RETRY_MAX_JOINT_STEP",
+    "SPLINE_PENETRATION",
+    "SPLINE_POINTS",
     "LiftOff",
     "MotionPath",
+    "SplineClearance",
     "SwingPath",
     "TimedPath",
     "TimingResult",
@@ -2082,6 +2192,7 @@ __all__ = [
     "lift_off",
     "lift_off_retry",
     "moving_average",
+    "path_defect",
     "phase",
     "plot_knee_torques",
     "segment_timing",

@@ -256,7 +256,7 @@ def _check_reach(robot, contacts, frames: _Frames, q, reach_margin, d):
     frames.reached.add(key)
 
 
-def _touched_bodies(checker, contacts, touch_distance):
+def touched_bodies(checker, contacts, touch_distance):
     """``{limb: indices of the bodies within touch_distance [m] of its contact region}``, a
     read-only mapping to tuples.
 
@@ -588,7 +588,7 @@ def solve_ik(
     d = checker.work_data
     frames = _frames(robot, contacts, soft_targets)
     _check_reach(robot, contacts, frames, q, reach_margin, d)
-    ignore = _touched_bodies(checker, contacts, touch_distance)
+    ignore = touched_bodies(checker, contacts, touch_distance)
     pinned = tuple(c.limb for c in contacts) if hold_inside_margin else ()
     check_collisions = bool(checker.bodies) or self_collision
     nv = m.nv

@@ -28,8 +28,10 @@ A remove whose limb lifts off and that has no window either way is connected aga
 (:func:`~planner.connector.lift_off_retry`: the lift-off beyond the end key pose's CoM where
 it holds within ``tau_max``, the CoM height after it a smoothstep; else the lift-off at the
 end key pose's CoM with 41 IK samples), refusing paths that move a joint more than
-:data:`~planner.connector.RETRY_MAX_JOINT_STEP` between two IK samples, as the sequencer's
-``connect_check`` does. Measured on Talos' step-ladder plan at 1.0 x with the ladder at
+:data:`~planner.connector.RETRY_MAX_JOINT_STEP` between two IK samples or whose joint spline
+goes deeper than :data:`~planner.connector.SPLINE_PENETRATION` into a body or the robot
+between them (:func:`~planner.connector.path_defect`), as the sequencer's ``connect_check``
+does. Measured on Talos' step-ladder plan at 1.0 x with the ladder at
 0.35 m, segment 21 (the left foot leaving step 1): the second try's path jumps 1.34 rad
 (``arm_left_2_joint``) between two samples, and the spline between them puts the head
 48.6 mm into the right rail; PyBullet's head hits the rail with ~2 kN at 4.47 s, the left
@@ -58,6 +60,7 @@ from dataclasses import dataclass, field
 
 from planner.connector import (
     RETRY_MAX_JOINT_STEP,
+    SPLINE_PENETRATION,
     MotionPath,
     TimedPath,
     TimingResult,
@@ -165,7 +168,9 @@ def execute_segment(
             return SegmentResult(a.phase, b.phase, b.target_limb, None, 0.0, False, msg, planned)
         timing, sustained = segment_timing(robot, path)
         if not timing.feasible and not connect_options:  # a lifted remove: more tries
-            again = lift_off_retry(robot, a, b, bodies, path, RETRY_MAX_JOINT_STEP)
+            again = lift_off_retry(
+                robot, a, b, bodies, path, RETRY_MAX_JOINT_STEP, SPLINE_PENETRATION
+            )
             if again is not None:
                 path, timing, sustained = again
     window = (float(timing.t_min), float(timing.t_max)) if timing.feasible else None

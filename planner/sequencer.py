@@ -55,10 +55,12 @@ from planner.brlv import compute_brlv
 from planner.connector import (
     LIFT_OFF_FRACTIONS,
     RETRY_MAX_JOINT_STEP,
+    SPLINE_PENETRATION,
     TimedPath,
     connect,
     lift_off,
     lift_off_retry,
+    path_defect,
     segment_timing,
     transition_key,
 )
@@ -179,7 +181,11 @@ class SequencerConfig:
             reach without one is a failed candidate, a suspend without one is replaced by
             the reach state itself (no motion). The path must also not jump: no actuated
             joint may change by more than ``connect_max_joint_step`` [rad] between two of
-            its IK samples (:meth:`~planner.connector.MotionPath.largest_joint_step`). Off by
+            its IK samples (:meth:`~planner.connector.MotionPath.largest_joint_step`), and
+            the joint spline between them may not go deeper than
+            ``connect_max_penetration`` [m] into a body or the robot
+            (:meth:`~planner.connector.MotionPath.spline_clearance`,
+            :data:`~planner.connector.SPLINE_PENETRATION`). Off by
             default: it costs one connection and timing per transition (0.4-1 s each on the
             step ladder). Measured on the car entry at 1.0 x: without the check 37 states of
             which 33 of 36 segments execute (three have no window); with it 37 states (95
@@ -194,6 +200,7 @@ class SequencerConfig:
             joint-step test off, a 34-state plan whose one failing segment (a hand swing,
             a fall) jumped 0.76 rad; at 0.3 rad a 34-state plan (466 generated, 98
             backtracks) with one failing segment (a foot swing, a fall); at 0.5, 36 of 36.
+        connect_max_penetration: see ``connect_check`` [m].
     """
 
     optimizer: OptimizerConfig = field(default_factory=lambda: OptimizerConfig(max_iterations=20))
@@ -220,6 +227,7 @@ class SequencerConfig:
     skip_failed_removes: bool = False
     connect_check: bool = False
     connect_max_joint_step: float = RETRY_MAX_JOINT_STEP
+    connect_max_penetration: float = SPLINE_PENETRATION
 
 
 def sequencer_config_from_dict(data: dict) -> SequencerConfig:
@@ -513,9 +521,10 @@ class _Sequencer:
         return self._timed(current, touching), True
 
     def _timed(self, a: RobotState, b: RobotState | None) -> RobotState | None:
-        """``b`` if the transition ``a -> b`` has a path without joint jumps and a duration
-        window (``connect_check``; always when off), else ``None`` with ``last_reason`` set
-        (the jump is tested first: a path refused for it is not timed)."""
+        """``b`` if the transition ``a -> b`` has a path without joint jumps or a spline
+        through a body (:func:`~planner.connector.path_defect`) and a duration window
+        (``connect_check``; always when off), else ``None`` with ``last_reason`` set (the
+        defects are tested first: a path refused for one is not timed)."""
         if b is None or not self.cfg.connect_check:
             return b
         self.connect_checks += 1
@@ -524,16 +533,24 @@ class _Sequencer:
         except PlannerError as e:
             ok, why = False, f"connect: {e}"
         else:
-            jump, joint = path.largest_joint_step()
-            ok = jump <= self.cfg.connect_max_joint_step  # the cheap test first
-            why = f"the {b.phase}'s path jumps {jump:.2f} rad ({joint}) between IK samples"
+            cfg = self.cfg
+            defect = path_defect(
+                path, self.bodies, cfg.connect_max_joint_step, cfg.connect_max_penetration
+            )
+            ok, why = not defect, f"the {b.phase}'s path {defect}"
             if ok:
                 timing, sustained = segment_timing(self.robot, path)
                 ok = timing.feasible
                 why = f"no duration window for the {b.phase} ({timing.limit_above or 'contact'})"
                 if not ok:  # a lifted remove: the connector's further tries
                     again = lift_off_retry(
-                        self.robot, a, b, self.bodies, path, self.cfg.connect_max_joint_step
+                        self.robot,
+                        a,
+                        b,
+                        self.bodies,
+                        path,
+                        cfg.connect_max_joint_step,
+                        cfg.connect_max_penetration,
                     )
                     if again is not None:
                         (path, timing, sustained), ok = again, True

@@ -7,7 +7,7 @@ import pinocchio as pin
 import pytest
 
 from planner.contact import ContactState, TFMLimits, scale_f_cst
-from planner.ik import _touched_bodies, collision_checker
+from planner.ik import collision_checker, touched_bodies
 from planner.robot import load_robot
 from planner.verify import check_state
 
@@ -42,7 +42,7 @@ def assert_states_check(robot, bodies, states, clearance: float = 1.5e-3) -> Non
     for s in states:
         chk = check_state(robot, s.q, s.contacts, s.wrenches, s.tau)
         assert chk.ok() and s.feasible, (s, chk)
-        ignore = _touched_bodies(checker, s.contacts, 0.01)
+        ignore = touched_bodies(checker, s.contacts, 0.01)
         assert checker.min_clearance(s.q, ignore).value >= -clearance, s
 
 

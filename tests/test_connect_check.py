@@ -10,7 +10,7 @@ import pytest
 from test_connector import step_ladder_06_plan
 from test_lift_off_check import _foot_removes
 
-from planner.connector import connect, segment_timing, transition_key
+from planner.connector import SplineClearance, connect, segment_timing, transition_key
 from planner.playback import execute_states
 from planner.robot import load_robot
 from planner.sequencer import PlannerSession, SequencerConfig, _Sequencer, default_selector
@@ -74,6 +74,39 @@ def test_transitions_whose_path_jumps_are_refused():
             assert f"jumps {step:.2f} rad ({joint})" in seq.last_reason
 
 
+def test_transitions_whose_spline_penetrates_are_refused():
+    """The spline test: ``MotionPath.spline_clearance`` equals the smallest distance that
+    ``CollisionChecker.min_clearance`` computes at the same configurations (4 inside each
+    interval between IK samples, the contacting limbs' distal links left out against the
+    bodies they touch), and the sequencer refuses the remove when that distance is below
+    ``-connect_max_penetration``, naming the pair, and accepts it otherwise."""
+    from planner.ik import collision_checker, touched_bodies
+
+    scene, robot, states = step_ladder_06_plan()
+    for a, b in _foot_removes(states):  # the first with a window
+        path = connect(robot, a, b, scene.bodies)
+        if segment_timing(robot, path)[0].feasible:
+            break
+    else:
+        raise AssertionError("no foot remove with a duration window")
+    gap = path.spline_clearance(scene.bodies)
+    checker = collision_checker(robot, scene.bodies)
+    ignore = touched_bodies(checker, path.contacts, 0.01)
+    sig = path.sigma
+    u = np.arange(1, 5) / 5
+    points = [s0 + x * (s1 - s0) for s0, s1 in itertools.pairwise(sig) for x in u]
+    values = [checker.min_clearance(path.q(s), ignore).value for s in points]
+    assert gap.value == pytest.approx(min(values), abs=1e-9)
+    assert gap.sigma == pytest.approx(points[int(np.argmin(values))])
+    assert np.isfinite(gap.value)
+    for limit, accepted in ((-gap.value - 1e-3, False), (-gap.value + 1e-3, True)):
+        seq = _sequencer(scene, robot, connect_check=True, connect_max_penetration=limit)
+        got, _ = seq.remove(a, b.target_limb)
+        assert (got is not None) == accepted, seq.last_reason
+        if not accepted:
+            assert f"{gap.other} ({gap.link}) between IK samples" in seq.last_reason
+
+
 class _Recorder:
     """Stands in for :class:`planner.executor.Executor`: keeps the trajectory it is given."""
 
@@ -126,10 +159,13 @@ def test_accepted_transitions_are_executed_on_their_checked_path(monkeypatch):
 
 
 class _AnyPath:
-    """Stands in for a connected path: no joint jumps."""
+    """Stands in for a connected path: no joint jumps, its spline clear."""
 
     def largest_joint_step(self):
         return 0.0, "none"
+
+    def spline_clearance(self, bodies=()):
+        return SplineClearance(np.inf, float("nan"), "", "")
 
 
 class _AnyWindow:

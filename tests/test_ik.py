@@ -201,7 +201,7 @@ def test_clearance_of_an_unconverged_solve_is_the_checkers_min_clearance():
     """An IK that stops short (iteration cap, stall) reports the smallest distance of its
     last configuration exactly as CollisionChecker.min_clearance computes it (contacting
     limbs' distal shapes left out against the bodies they touch)."""
-    from planner.ik import _touched_bodies, collision_checker
+    from planner.ik import collision_checker, touched_bodies
 
     robot, contacts, com, free = _arm_reach()
     m = robot.model
@@ -214,17 +214,17 @@ def test_clearance_of_an_unconverged_solve_is_the_checkers_min_clearance():
         result = solve_ik(robot, contacts, target, q0, bodies, max_iterations=cap)
         assert not result.converged, result.message
         checker = CollisionChecker(robot, bodies)
-        ignore = _touched_bodies(collision_checker(robot, bodies), tuple(contacts), 0.01)
+        ignore = touched_bodies(collision_checker(robot, bodies), tuple(contacts), 0.01)
         expect = checker.min_clearance(result.q, ignore, True, 0.05).value
         assert result.min_clearance == expect, (result.message, result.min_clearance, expect)
 
 
 def test_a_set_back_sole_touches_the_rung_under_its_cop_region():
-    """_touched_bodies samples the CoP region: a sole centred 5 cm behind a rung (the rung
+    """touched_bodies samples the CoP region: a sole centred 5 cm behind a rung (the rung
     under the ball of the foot, l_x 5 cm) touches it; 8 cm behind it does not."""
     from planner.contact import TFMLimits
     from planner.geometry import Cylinder
-    from planner.ik import _touched_bodies
+    from planner.ik import touched_bodies
 
     robot = load_robot("talos")
     rung = Cylinder(
@@ -238,7 +238,7 @@ def test_a_set_back_sole_touches_the_rung_under_its_cop_region():
     lim = TFMLimits(l_x=0.05, l_y=0.05)
     for back, touched in ((0.0, True), (0.05, True), (0.08, False)):
         c = ContactState("right_foot", (0.45 - back, -0.1, 0.22), np.eye(3), lim)
-        assert ("right_foot" in _touched_bodies(checker, [c], 0.01)) is touched, back
+        assert ("right_foot" in touched_bodies(checker, [c], 0.01)) is touched, back
 
 
 @pytest.mark.skipif("daqp" not in SOLVERS, reason="daqp not supported")

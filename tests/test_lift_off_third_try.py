@@ -1,23 +1,27 @@
 """A foot leaving a lower tread whose second try jumps between IK branches: the connector's
-third try (:func:`planner.connector.lift_off_retry` with a joint-step limit, as
-:func:`planner.playback.execute_segment` and the sequencer's ``connect_check`` call it)
-executes in PyBullet within the motors' limits."""
+third try (:func:`planner.connector.lift_off_retry` with a joint-step limit and a limit on
+the spline's penetration between IK samples, as :func:`planner.playback.execute_segment` and
+the sequencer's ``connect_check`` call it) executes in PyBullet within the motors' limits."""
 
 from __future__ import annotations
 
 from functools import cache
 
 import numpy as np
+import pytest
 from state_files import left_foot_off_step1
 
 from planner.collision import CollisionChecker
 from planner.connector import (
     LIFT_OFF_THIRD,
     RETRY_MAX_JOINT_STEP,
+    SPLINE_PENETRATION,
     connect,
     lift_off_retry,
+    path_defect,
     segment_timing,
 )
+from planner.exceptions import InvalidInput
 from planner.executor import Executor
 from planner.playback import execute_segment
 
@@ -28,6 +32,12 @@ problem = left_foot_off_step1
 def default_path():
     robot, bodies, a, b = problem()
     return connect(robot, a, b, bodies)
+
+
+@cache
+def second_try():
+    robot, bodies, a, b = problem()
+    return lift_off_retry(robot, a, b, bodies, default_path())
 
 
 def _deepest(path) -> float:
@@ -53,7 +63,7 @@ def test_the_second_try_passes_the_head_through_the_rail():
     path = default_path()
     assert path.lifted == ("left_foot",)
     assert not segment_timing(robot, path)[0].feasible
-    second = lift_off_retry(robot, a, b, bodies, path)
+    second = second_try()
     assert second is not None and second[1].feasible
     assert second[0].largest_joint_step()[0] > 1.0
     assert _deepest(second[0]) < -0.03
@@ -81,3 +91,27 @@ def test_the_foot_leaves_step_1_with_the_third_try():
     assert max(rep.max_slip.values()) < 0.02
     assert rep.peak_tau_ratio <= 1.0 + 1e-9
     assert rep.peak_average_ratio <= 1.0 + 1e-6
+
+
+def test_the_spline_check_alone_refuses_the_second_try():
+    """MotionPath.spline_clearance finds the second try's head in the right rail between two
+    IK samples (4 configurations per interval; the IK samples are at most 3.4 mm in), and
+    lift_off_retry refuses that try on the spline's penetration alone, with no joint-step
+    limit, returning the third try, whose spline keeps clear of the bodies and of the robot
+    itself within the IK's 1 mm tolerance."""
+    robot, bodies, a, b = problem()
+    second = second_try()[0]
+    gap = second.spline_clearance(bodies)
+    assert gap.value < -0.03, gap
+    assert gap.link.startswith("head") and gap.other == "rail_right", gap
+    assert 0.5 < gap.sigma < 0.8, gap  # between the samples at 0.65 and 0.70
+    assert second.min_clearance > -0.005  # the IK samples: at most 3.4 mm in
+    assert "into rail_right" in path_defect(second, bodies, max_penetration=SPLINE_PENETRATION)
+    assert path_defect(second, bodies) == ""  # no limits, no defect
+    third = lift_off_retry(robot, a, b, bodies, default_path(), max_penetration=SPLINE_PENETRATION)
+    assert third is not None and third[1].feasible
+    direct = connect(robot, a, b, bodies, **LIFT_OFF_THIRD)
+    assert np.array_equal(np.asarray(direct.q_samples), np.asarray(third[0].q_samples))
+    assert third[0].spline_clearance(bodies).value > -1e-3
+    with pytest.raises(InvalidInput, match="points"):
+        second.spline_clearance(bodies, points=0)

@@ -9,7 +9,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from planner.ik import _touched_bodies, collision_checker
+from planner.ik import collision_checker, touched_bodies
 from planner.robot import load_robot
 from planner.sequencer import SequencerConfig, plan
 from planner.statics import optimize_brlv
@@ -40,7 +40,7 @@ def test_car_entry_climbs_with_touching_removes(car_touching):
         if s.phase == "remove" and k > 0:
             old = states[k - 1].contact(s.target_limb)
             touched += [old] if old is not None else []
-        ignore = _touched_bodies(checker, touched, 0.01)
+        ignore = touched_bodies(checker, touched, 0.01)
         assert checker.min_clearance(s.q, ignore).value >= -1.5e-3, s
 
 
