@@ -414,8 +414,9 @@ def _execute_plan(console, robot, scene, plan_, out: Path, connections=None) -> 
         segs = execute_states(ex, robot, plan_.states, scene.bodies, connections=connections)
     table = Table(
         title="execution in PyBullet (each segment from its planned start)",
-        caption="tau/inst: peak |tau| / (tau_max / 0.7); avg 3 s/max: peak |3 s mean of tau| / "
-        "tau_max (the motors keep both)",
+        caption="spline: smallest distance to the bodies and the robot between the path's IK "
+        "samples (negative: into a body); tau/inst: peak |tau| / (tau_max / 0.7); avg 3 s/max: "
+        "peak |3 s mean of tau| / tau_max (the motors keep both)",
     )
     for col, wrap in (
         ("segment", False),
@@ -424,6 +425,7 @@ def _execute_plan(console, robot, scene, plan_, out: Path, connections=None) -> 
         ("T [s]", False),
         ("result", True),
         ("slip [mm]", False),
+        ("spline [mm]", False),
         ("tau/inst", False),
         ("avg 3 s/max", False),
     ):
@@ -440,6 +442,7 @@ def _execute_plan(console, robot, scene, plan_, out: Path, connections=None) -> 
             f"{seg.duration:.2f}",
             "ok" if seg.success else seg.reason,
             f"{slip * 1e3:.1f}",
+            "-" if seg.spline_clearance is None else f"{seg.spline_clearance * 1e3:.1f}",
             f"{rep.peak_tau_ratio:.2f}" if rep else "-",
             f"{rep.peak_average_ratio:.2f}" if rep else "-",
         )

@@ -58,6 +58,8 @@ import itertools
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
+import numpy as np
+
 from planner.connector import (
     RETRY_MAX_JOINT_STEP,
     SPLINE_PENETRATION,
@@ -91,6 +93,10 @@ class SegmentResult:
         report: the executor's report (``None`` if the path could not be built).
         path: the whole-body path (``None`` if it could not be built).
         timing: the duration search on it (``None`` if the path could not be built).
+        spline_clearance: the smallest distance [m] of the path's joint spline between
+            its IK samples to the bodies and the robot itself
+            (:meth:`~planner.connector.MotionPath.spline_clearance`; negative: the executed
+            path goes into a body there), ``None`` without a path.
     """
 
     start_phase: str
@@ -104,6 +110,7 @@ class SegmentResult:
     report: ExecutionReport | None = field(default=None, repr=False)
     path: MotionPath | None = field(default=None, repr=False)
     timing: TimingResult | None = field(default=None, repr=False)
+    spline_clearance: float | None = None
 
     def to_dict(self) -> dict:
         """Plain data (the executor report without its time series)."""
@@ -115,6 +122,7 @@ class SegmentResult:
             "success": self.success,
             "reason": self.reason,
             "planned_brlv": list(self.planned_brlv),
+            "spline_clearance": self.spline_clearance,
             "execution": self.report.to_dict(series=False) if self.report else None,
         }
 
@@ -181,9 +189,10 @@ def execute_segment(
     report = executor.execute(traj, slip_limit=slip_limit)
     ok = window is not None and report.success
     reason = "" if ok else (_no_window(timing) if window is None else report.reason)
+    gap = path.spline_clearance(bodies).value
     return SegmentResult(
         a.phase, b.phase, b.target_limb, window, duration, ok, reason, planned, report, path,
-        timing,
+        timing, None if not np.isfinite(gap) else float(gap),
     )  # fmt: skip
 
 

@@ -80,8 +80,9 @@ def test_the_second_try_passes_the_head_through_the_rail():
 def test_the_foot_leaves_step_1_with_the_third_try():
     """Executed at its window's short end plus 5 % (sustained wrenches): no fall, no grasp
     lost, every contact's slip below 2 cm, and the applied torques within the instantaneous
-    limit tau_max / 0.7 and their trailing 3 s mean within tau_max. (With the second try the
-    head hits the rail at 4.5 s, the left grasp is lost and the robot falls at 5.2 s.)"""
+    limit tau_max / 0.7 and their trailing 3 s mean within tau_max; the path's spline keeps
+    within 1 mm of the bodies between its IK samples. (With the second try the head hits the
+    rail at 4.5 s, the left grasp is lost and the robot falls at 5.2 s.)"""
     robot, bodies, a, b = problem()
     with Executor(robot, bodies) as ex:
         seg = execute_segment(ex, robot, a, b, bodies)
@@ -91,6 +92,9 @@ def test_the_foot_leaves_step_1_with_the_third_try():
     assert max(rep.max_slip.values()) < 0.02
     assert rep.peak_tau_ratio <= 1.0 + 1e-9
     assert rep.peak_average_ratio <= 1.0 + 1e-6
+    # the executed path's spline between IK samples, reported with the segment
+    assert seg.spline_clearance == seg.path.spline_clearance(bodies).value > -1e-3
+    assert seg.to_dict()["spline_clearance"] == seg.spline_clearance
 
 
 def test_the_spline_check_alone_refuses_the_second_try():
