@@ -4,6 +4,7 @@ only if the key-pose connector finds it a duration window (:func:`segment_timing
 from __future__ import annotations
 
 import itertools
+from functools import cache
 
 import numpy as np
 import pytest
@@ -51,17 +52,23 @@ def test_transitions_without_a_duration_window_are_refused():
     assert on.connect_rejections == windows.count(False)
 
 
+@cache
+def _timed_foot_remove():
+    """The 0.6 step-ladder plan's first foot remove with a duration window: scene, robot,
+    the two key poses and the connector's path between them."""
+    scene, robot, states = step_ladder_06_plan()
+    for a, b in _foot_removes(states):
+        path = connect(robot, a, b, scene.bodies)
+        if segment_timing(robot, path)[0].feasible:
+            return scene, robot, a, b, path
+    raise AssertionError("no foot remove with a duration window")
+
+
 def test_transitions_whose_path_jumps_are_refused():
     """A remove with a duration window is refused when its path's largest joint step between
     IK samples (:meth:`MotionPath.largest_joint_step`, recomputed here) exceeds
     ``connect_max_joint_step``, and accepted under a limit above that step."""
-    scene, robot, states = step_ladder_06_plan()
-    for a, b in _foot_removes(states):  # the first with a window
-        path = connect(robot, a, b, scene.bodies)
-        if segment_timing(robot, path)[0].feasible:
-            break
-    else:
-        raise AssertionError("no foot remove with a duration window")
+    scene, robot, a, b, path = _timed_foot_remove()
     step, joint = path.largest_joint_step()
     qs = path.q_samples
     dq = np.abs(np.diff(qs[:, 7:], axis=0))  # revolute joints: plain differences
@@ -82,13 +89,7 @@ def test_transitions_whose_spline_penetrates_are_refused():
     ``-connect_max_penetration``, naming the pair, and accepts it otherwise."""
     from planner.ik import collision_checker, touched_bodies
 
-    scene, robot, states = step_ladder_06_plan()
-    for a, b in _foot_removes(states):  # the first with a window
-        path = connect(robot, a, b, scene.bodies)
-        if segment_timing(robot, path)[0].feasible:
-            break
-    else:
-        raise AssertionError("no foot remove with a duration window")
+    scene, robot, a, b, path = _timed_foot_remove()
     gap = path.spline_clearance(scene.bodies)
     checker = collision_checker(robot, scene.bodies)
     ignore = touched_bodies(checker, path.contacts, 0.01)
