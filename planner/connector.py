@@ -2049,7 +2049,8 @@ def lift_off_retry(
     max_penetration: float = np.inf,
 ) -> tuple[MotionPath, TimingResult, bool] | None:
     """More tries for a remove whose limb lifts off and whose ``path`` (:func:`connect`
-    with its defaults) has no duration window: ``(path, timing, sustained)`` of the first
+    with its defaults) has no duration window or a :func:`path_defect` (the callers decide;
+    the tries are the same): ``(path, timing, sustained)`` of the first
     that connects, has no :func:`path_defect` (no actuated joint moving more than
     ``max_joint_step`` [rad] between two IK samples, the joint spline no deeper than
     ``max_penetration`` [m] in a body or the robot; tested before the timing) and has a

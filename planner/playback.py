@@ -24,7 +24,9 @@ saturates there, so the contacts' slip grows with the duration (step ladder, tor
 foot slip 19.4 mm at 2.3 s, 19.7 mm at 2.4 s, 22 mm and the grasp missed by 41 mm at 3.5 s, a
 fall at the window's middle 5.14 s).
 
-A remove whose limb lifts off and that has no window either way is connected again
+A remove whose limb lifts off and that has no window either way (or whose joint spline goes
+deeper than :data:`~planner.connector.SPLINE_PENETRATION` into a body between its IK samples)
+is connected again
 (:func:`~planner.connector.lift_off_retry`: the lift-off beyond the end key pose's CoM where
 it holds within ``tau_max``, the CoM height after it a smoothstep; else the lift-off at the
 end key pose's CoM with 41 IK samples), refusing paths that move a joint more than
@@ -68,6 +70,7 @@ from planner.connector import (
     TimingResult,
     connect,
     lift_off_retry,
+    path_defect,
     segment_timing,
     time_trajectory,
     transition_key,
@@ -175,7 +178,9 @@ def execute_segment(
             msg = f"connect: {e}"
             return SegmentResult(a.phase, b.phase, b.target_limb, None, 0.0, False, msg, planned)
         timing, sustained = segment_timing(robot, path)
-        if not timing.feasible and not connect_options:  # a lifted remove: more tries
+        # a lifted remove without a window, or whose spline goes into a body: more tries
+        through = path_defect(path, bodies, max_penetration=SPLINE_PENETRATION)
+        if (through or not timing.feasible) and not connect_options:
             again = lift_off_retry(
                 robot, a, b, bodies, path, RETRY_MAX_JOINT_STEP, SPLINE_PENETRATION
             )

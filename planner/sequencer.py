@@ -195,7 +195,9 @@ class SequencerConfig:
             is exhausted at the left foot's remove from the floor (no window), at 1.0 x at
             its reach (max |BRLV| 1.075); with the ladder at 0.35 m, 1.0 x, with or without
             ``lift_off_check``, after 96 / 211 backtracks (with the joint-step test too:
-            86 / 86).
+            86 / 86). A lifted remove refused for its path's defect (a joint step or the
+            spline into a body) or its missing window gets
+            :func:`~planner.connector.lift_off_retry`'s further tries.
         connect_max_joint_step: see ``connect_check`` [rad]. Car entry at 1.0 x: with the
             joint-step test off, a 34-state plan whose one failing segment (a hand swing,
             a fall) jumped 0.76 rad; at 0.3 rad a 34-state plan (466 generated, 98
@@ -524,7 +526,10 @@ class _Sequencer:
         """``b`` if the transition ``a -> b`` has a path without joint jumps or a spline
         through a body (:func:`~planner.connector.path_defect`) and a duration window
         (``connect_check``; always when off), else ``None`` with ``last_reason`` set (the
-        defects are tested first: a path refused for one is not timed)."""
+        defects are tested first: a path refused for one is not timed). A lifted remove
+        refused either way gets :func:`~planner.connector.lift_off_retry`'s tries (the 0.35 m
+        step ladder's left foot leaving step 1: the default path jumps 0.71 rad, the third
+        try 0.29 rad with a window)."""
         if b is None or not self.cfg.connect_check:
             return b
         self.connect_checks += 1
@@ -542,18 +547,18 @@ class _Sequencer:
                 timing, sustained = segment_timing(self.robot, path)
                 ok = timing.feasible
                 why = f"no duration window for the {b.phase} ({timing.limit_above or 'contact'})"
-                if not ok:  # a lifted remove: the connector's further tries
-                    again = lift_off_retry(
-                        self.robot,
-                        a,
-                        b,
-                        self.bodies,
-                        path,
-                        cfg.connect_max_joint_step,
-                        cfg.connect_max_penetration,
-                    )
-                    if again is not None:
-                        (path, timing, sustained), ok = again, True
+            if not ok:  # a lifted remove: the connector's further tries
+                again = lift_off_retry(
+                    self.robot,
+                    a,
+                    b,
+                    self.bodies,
+                    path,
+                    cfg.connect_max_joint_step,
+                    cfg.connect_max_penetration,
+                )
+                if again is not None:
+                    (path, timing, sustained), ok = again, True
         if ok:
             self.connections[transition_key(a, b)] = TimedPath(path, timing, sustained)
             return b

@@ -119,3 +119,29 @@ def test_the_spline_check_alone_refuses_the_second_try():
     assert third[0].spline_clearance(bodies).value > -1e-3
     with pytest.raises(InvalidInput, match="points"):
         second.spline_clearance(bodies, points=0)
+
+
+def test_the_connect_check_retries_a_lifted_remove_refused_for_a_jump():
+    """The sequencer's connect check on this transition: the default path jumps 0.71 rad
+    (``leg_left_4_joint``) between IK samples, more than ``connect_max_joint_step`` (0.5);
+    the lifted remove then gets lift_off_retry's tries as one without a window does, and the
+    transition is accepted on the third try's path (stored for execution). Under a limit
+    below the third try's step (0.29 rad) it is refused, naming the default path's jump."""
+    from planner.connector import transition_key
+    from planner.sequencer import SequencerConfig, _Sequencer, default_selector
+    from scenes import make_scene
+
+    robot, _, a, b = problem()
+    scene = make_scene("step_ladder", base_distance=0.35)
+    assert default_path().largest_joint_step()[0] > RETRY_MAX_JOINT_STEP
+    cfg = SequencerConfig(connect_check=True)
+    seq = _Sequencer(scene, robot, default_selector(scene, cfg), cfg)
+    assert seq._timed(a, b) is b, seq.last_reason
+    stored = seq.connections[transition_key(a, b)]
+    direct = connect(robot, a, b, scene.bodies, **LIFT_OFF_THIRD)
+    assert np.array_equal(np.asarray(stored.path.q_samples), np.asarray(direct.q_samples))
+    assert stored.timing.feasible
+    strict = SequencerConfig(connect_check=True, connect_max_joint_step=0.2)
+    seq = _Sequencer(scene, robot, default_selector(scene, strict), strict)
+    assert seq._timed(a, b) is None
+    assert "jumps 0.71 rad (leg_left_4_joint)" in seq.last_reason, seq.last_reason
