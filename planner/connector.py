@@ -2030,11 +2030,10 @@ def path_defect(
     if max_penetration < np.inf:
         gap = path.spline_clearance(bodies)
         if gap.value < -max_penetration:
-            how = (
-                f"goes {-gap.value * 1e3:.1f} mm into"
-                if gap.value < 0
-                else (f"comes within {gap.value * 1e3:.1f} mm of")
-            )
+            if gap.value < 0:
+                how = f"goes {-gap.value * 1e3:.1f} mm into"
+            else:  # a limit below zero asks for clearance
+                how = f"comes within {gap.value * 1e3:.1f} mm of"
             return f"{how} {gap.other} ({gap.link}) between IK samples (sigma {gap.sigma:.2f})"
     return ""
 

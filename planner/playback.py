@@ -179,8 +179,13 @@ def execute_segment(
             return SegmentResult(a.phase, b.phase, b.target_limb, None, 0.0, False, msg, planned)
         timing, sustained = segment_timing(robot, path)
         # a lifted remove without a window, or whose spline goes into a body: more tries
-        through = path_defect(path, bodies, max_penetration=SPLINE_PENETRATION)
-        if (through or not timing.feasible) and not connect_options:
+        if (
+            path.lifted
+            and not connect_options
+            and (
+                not timing.feasible or path_defect(path, bodies, max_penetration=SPLINE_PENETRATION)
+            )
+        ):
             again = lift_off_retry(
                 robot, a, b, bodies, path, RETRY_MAX_JOINT_STEP, SPLINE_PENETRATION
             )
