@@ -233,6 +233,14 @@ class ExecutorConfig:
             unchanged. Without it a G1 foot on a step-ladder tread, heel overhanging, stood
             on its two toe spheres alone, 8.5 cm ahead of the planned CoP range, and slipped
             40 mm as it was loaded (0.6 x plan, right foot on step 1; 1.5 mm with the box).
+        exact_hulls: PyBullet's collision shapes are the planner's hulls, without Bullet's
+            1 mm margin around them (:class:`planner.pybullet_world.PyBulletWorld`); off, the
+            margin puts every link pair 2 mm closer than planned, and the pairs the plan lets
+            touch push on each other (measured with it on Talos' 0.35 m step-ladder plan:
+            self-contact peaks of up to 43 kN -> 6.6 kN, largest slip 10.4 -> 5.6 mm, 27/27
+            segments either way; the car entry: 67 kN -> 0.4 kN, 10.6 -> 1.6 mm, 36/36). Off
+            by default: four tests that show what a feature is for lose the failure they
+            show without it (docs/execution.md, "Collision shapes without Bullet's margin").
         average_limit: the motors also keep the connector's sustained limit: the mean of each
             joint's applied torque over the trailing ``planner.connector.AVERAGE_WINDOW``
             (3 s) stays within ``tau_max`` (:class:`AverageLimiter`, like a drive's thermal
@@ -286,6 +294,7 @@ class ExecutorConfig:
     foot_servo: bool = True
     early_lift_load: float = 0.1
     sole_boxes: bool = True
+    exact_hulls: bool = False
     average_limit: bool = True
     foot_hold: float = FOOT_HOLD_OMEGA
     foot_hold_deadband: float = 0.002
@@ -705,7 +714,11 @@ class Executor:
         self.robot = robot
         self.config = config or ExecutorConfig()
         self.world = PyBulletWorld(
-            robot, bodies, timestep=self.config.timestep, sole_boxes=self.config.sole_boxes
+            robot,
+            bodies,
+            timestep=self.config.timestep,
+            sole_boxes=self.config.sole_boxes,
+            exact_hulls=self.config.exact_hulls,
         )
         self.client = self.world.client
         self.rid = self.world.robot_id
@@ -770,10 +783,11 @@ class Executor:
     def _seat(self, q: np.ndarray, feet: Sequence[ContactState]) -> float:
         """Place the robot at ``q``, lifted out of the bodies its ``feet`` penetrate in PyBullet.
 
-        PyBullet's foot hulls reach ~1.4 mm below Talos's sole frames (collision margin), so a
-        planned sole contact starts in penetration and the first step's impulse (measured:
-        576 and 931 N instead of 440 N per foot) pops the robot up. The robot is moved along
-        the deepest point's contact normal by its depth; returns the depth [m].
+        Talos's foot hulls reach 1.4 mm below its sole frames with Bullet's collision margin
+        (0.4 mm with ``ExecutorConfig.exact_hulls``), so a planned sole contact starts in
+        penetration and the first step's impulse (measured at 1.4 mm: 576 and 931 N instead
+        of 440 N per foot) pops the robot up. The robot is moved along the deepest point's
+        contact normal by its depth; returns the depth [m].
         """
         c = self.client
         self.world.set_configuration(q)

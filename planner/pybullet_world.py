@@ -19,6 +19,24 @@ Collision shapes: PyBullet uses the URDF's collision meshes as convex hulls (one
 distances to a concave link are those of its hull; boxes and cylinders are exact primitives.
 Signed distances are positive apart and negative in penetration [m].
 
+Collision margin. Bullet grows every convex hull it builds from a URDF mesh by a 1 mm sphere
+(:data:`URDF_HULL_MARGIN`), and PyBullet 3.2.7's ``p.changeDynamics(collisionMargin=...)``
+changes it on the base link only (measured: ``getDynamicsInfo`` and the distances of the other
+links unchanged). Unshrunk, PyBullet's link-link distances were 1.95-2.00 mm below those of the
+planner's hulls (:mod:`planner.collision`, the same hulls) and its link-body distances 1.0 mm
+below: the pairs the planner lets touch pushed on each other with kN forces. With
+``exact_hulls`` (an option, off by default) each mesh is replaced by its convex hull eroded by
+the margin
+(:func:`eroded_hull`), so that the eroded hull plus Bullet's margin is the planner's hull (up to
+rounded edges), URDF cylinders are loaded as Bullet's implicit cylinders rather than margin-grown
+hulls of a polygon (``URDF_USE_IMPLICIT_CYLINDER``), and the scene boxes get a zero margin
+(Bullet keeps a box's margin inside its half extents, which only rounds its edges and corners
+by 1 mm). Measured then on every third state of Talos' 0.35 m step-ladder plan (PyBullet minus
+coal, pairs within 3 cm): self pairs 0.000 to +0.26 mm (median +0.02), link-box 0.000 to
++0.53 mm (median +0.01; the largest at a gripper's corner, which the margin rounds),
+link-cylinder -0.001 to +0.18 mm; G1 self pairs up to +0.34 mm (its implicit shoulder
+cylinders' rims). PyBullet is never closer than the planner by more than 1 um.
+
 Each world owns its own physics client (``p.DIRECT`` by default), never PyBullet's shared
 default client, so several worlds can coexist; close them with :meth:`PyBulletWorld.close` or a
 ``with`` block.
@@ -31,12 +49,16 @@ import re
 import tempfile
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
+from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
+import coal
 import numpy as np
 import pinocchio as pin
 import pybullet as p
+from scipy.optimize import linprog
+from scipy.spatial import ConvexHull, HalfspaceIntersection, QhullError
 
 from planner.collision import srdf_disabled_pairs
 from planner.exceptions import FrameNotFound, InvalidInput, PlannerError
@@ -49,7 +71,12 @@ ROBOT_RGBA = (0.82, 0.82, 0.85, 1.0)
 BODY_RGBA = (0.85, 0.45, 0.15, 1.0)
 """Colour of the scene bodies (orange), RGBA in [0, 1]."""
 
+URDF_HULL_MARGIN = 1e-3
+"""[m] Bullet's collision margin on the convex hulls PyBullet builds from URDF meshes (its
+``gUrdfDefaultCollisionMargin``): a hull's surface lies this far outside its vertices' hull."""
+
 _PACKAGE_URI = re.compile(r"package://([^\"'<>\s]+)")
+_MESH = re.compile(r'<mesh\s+filename="([^"]+)"(?:\s+scale="([^"]+)")?\s*/>')
 
 
 @dataclass(frozen=True)
@@ -151,6 +178,114 @@ def massless_inertials(text: str, mass: float = 1e-2, inertia: float = 1.0) -> s
     return "".join(out)
 
 
+def eroded_hull(points: np.ndarray, margin: float) -> np.ndarray:
+    """Vertices of the convex hull of ``points`` with every face moved inward by ``margin``.
+
+    The eroded hull grown by a sphere of radius ``margin`` (Bullet's collision margin) is the
+    original hull with its edges and corners rounded by ``margin``: the same surface wherever
+    the closest point lies on a face, at most a fraction of ``margin`` inside it near an edge.
+
+    Args:
+        points: vertices [m], shape (N, 3), N >= 4 and not coplanar.
+        margin: inward offset of the faces [m], >= 0.
+
+    Returns:
+        The eroded hull's vertices [m], shape (K, 3). K is about 4 times the hull's vertex
+        count: a vertex where k of qhull's triangular facets meet becomes k - 2 vertices
+        (Talos' collision meshes: 131-953 hull vertices, 484-3772 eroded).
+
+    Raises:
+        InvalidInput: the hull's inscribed sphere is not larger than ``margin`` (nothing would
+            be left), or the points span no volume.
+    """
+    pts = np.asarray(points, dtype=float)
+    try:
+        hull = ConvexHull(pts)
+    except QhullError as e:  # flat or degenerate input
+        raise InvalidInput("points", pts.shape, f"span no volume ({e})") from None
+    if margin == 0.0:
+        return pts[hull.vertices]
+    # qhull's facets: unit outward normal n and offset d, inside is n . x + d <= 0
+    eq = np.unique(hull.equations, axis=0)
+    eq[:, 3] += margin
+    # the inscribed sphere's centre (Chebyshev centre) is strictly inside the eroded hull
+    res = linprog(
+        np.array([0.0, 0.0, 0.0, -1.0]),
+        A_ub=np.column_stack([eq[:, :3], np.ones(len(eq))]),
+        b_ub=-eq[:, 3],
+        bounds=[(None, None)] * 3 + [(0.0, None)],
+    )
+    if res.status != 0 or res.x[3] <= 1e-9:
+        raise InvalidInput("margin", margin, "is not smaller than the hull's inscribed radius")
+    corners = HalfspaceIntersection(eq, res.x[:3]).intersections
+    return corners[ConvexHull(corners).vertices]
+
+
+def _write_hull_stl(path: Path, points: np.ndarray) -> None:
+    """A binary STL of the convex hull of ``points`` [m] (outward triangle normals)."""
+    hull = ConvexHull(points)
+    tri = points[hull.simplices]  # (T, 3, 3)
+    normal = hull.equations[:, :3]
+    # orient each triangle counter-clockwise seen from outside
+    flip = np.einsum("ij,ij->i", np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), normal) < 0
+    tri[flip] = tri[flip][:, [0, 2, 1]]
+    record = np.zeros(len(tri), dtype=[("n", "<f4", 3), ("v", "<f4", (3, 3)), ("attr", "<u2")])
+    record["n"], record["v"] = normal, tri
+    with open(path, "wb") as f:
+        f.write(b"brlv eroded hull".ljust(80, b" "))
+        f.write(np.uint32(len(tri)).tobytes())
+        f.write(record.tobytes())
+
+
+@lru_cache(maxsize=512)
+def _eroded_mesh_hull(path: str, scale: tuple[float, float, float], margin: float) -> np.ndarray:
+    """:func:`eroded_hull` of a mesh file's vertices (loaded as Pinocchio does, with coal),
+    scaled, in the mesh frame [m]; read-only, cached per file, scale and margin."""
+    mesh = coal.MeshLoader().load(path, np.array(scale, dtype=float))
+    out = eroded_hull(np.asarray(mesh.vertices(), dtype=float), margin)
+    out.setflags(write=False)
+    return out
+
+
+def eroded_mesh_urdf(text: str, directory: str | Path, margin: float = URDF_HULL_MARGIN) -> str:
+    """URDF ``text`` whose collision meshes are their convex hulls eroded by ``margin``.
+
+    Each ``<mesh>`` inside a ``<collision>`` (not in an XML comment) is replaced by a binary
+    STL in ``directory`` holding :func:`eroded_hull` of its vertices, scaled (the new mesh has
+    no ``scale``). Bullet builds the hull of those vertices and grows it by its margin
+    (:data:`URDF_HULL_MARGIN`), which gives back the mesh's hull: the hull the planner's
+    collision model (:mod:`planner.collision`) uses. Visual meshes are unchanged.
+
+    Args:
+        text: URDF text whose mesh file names are absolute paths (no ``package://``).
+        directory: where the STL files are written (e.g. a temporary directory that lives until
+            PyBullet has loaded the URDF).
+        margin: inward offset [m].
+    """
+    directory = Path(directory)
+    comments = [(m.start(), m.end()) for m in re.finditer(r"<!--.*?-->", text, re.S)]
+    written: dict[tuple, str] = {}
+
+    def replace_mesh(m: re.Match) -> str:
+        scale = tuple(float(v) for v in m.group(2).split()) if m.group(2) else (1.0, 1.0, 1.0)
+        key = (m.group(1), scale)
+        if key not in written:
+            out = directory / f"eroded_hull_{len(written)}.stl"
+            _write_hull_stl(out, _eroded_mesh_hull(m.group(1), scale, float(margin)))
+            written[key] = str(out)
+        return f'<mesh filename="{written[key]}"/>'
+
+    out, last = [], 0
+    for m in re.finditer(r"<collision\b.*?</collision>", text, re.S):
+        if any(a <= m.start() < b for a, b in comments):
+            continue
+        out.append(text[last : m.start()])
+        out.append(_MESH.sub(replace_mesh, m.group(0)))
+        last = m.end()
+    out.append(text[last:])
+    return "".join(out)
+
+
 def sole_box_urdf(text: str, link: str) -> str:
     """URDF ``text`` with ``link``'s collision spheres replaced by the box that spans them.
 
@@ -205,6 +340,11 @@ class PyBulletWorld:
         sole_boxes: a foot link whose collision geometry is only spheres gets one box
             spanning them instead (:func:`sole_box_urdf`; G1); feet with meshes (Talos) are
             unchanged. For simulating contacts, not for checking the planner's collisions.
+        exact_hulls: collision shapes whose surface is the planner's (module docstring,
+            "Collision margin"): mesh hulls eroded by Bullet's margin (:func:`eroded_mesh_urdf`),
+            URDF cylinders implicit, scene bodies without a margin. ``False`` (the default)
+            loads the URDF's meshes as they are: every mesh hull 1 mm larger than the
+            planner's.
 
     Attributes:
         robot: the robot profile.
@@ -223,9 +363,11 @@ class PyBulletWorld:
         gui: bool = False,
         timestep: float = 1e-3,
         sole_boxes: bool = False,
+        exact_hulls: bool = False,
     ):
         self.robot = robot
         self.sole_boxes = bool(sole_boxes)
+        self.exact_hulls = bool(exact_hulls)
         self.bodies: tuple[Body, ...] = tuple(bodies)
         self.client = -1
         self.client = p.connect(p.GUI if gui else p.DIRECT)
@@ -266,8 +408,12 @@ class PyBulletWorld:
                 if lb.kind == "foot":
                     text = sole_box_urdf(text, lb.parent_link)
         flags = p.URDF_USE_INERTIA_FROM_FILE | p.URDF_USE_SELF_COLLISION
-        # PyBullet reads the meshes while loading, so the copy is removed right after.
+        if self.exact_hulls:
+            flags |= p.URDF_USE_IMPLICIT_CYLINDER
+        # PyBullet reads the meshes while loading, so the copies are removed right after.
         with tempfile.TemporaryDirectory(prefix="brlv_urdf_") as tmp:
+            if self.exact_hulls:
+                text = eroded_mesh_urdf(text, tmp)
             path = Path(tmp) / Path(self.robot.urdf_path).name
             path.write_text(text)
             body = p.loadURDF(
@@ -402,7 +548,7 @@ class PyBulletWorld:
         else:
             raise InvalidInput("bodies", body, "must be a planner.geometry Box or Cylinder")
         quat = pin.Quaternion(np.asarray(body.rotation)).normalized().coeffs()  # x, y, z, w
-        return p.createMultiBody(
+        body_id = p.createMultiBody(
             baseMass=0.0,
             baseCollisionShapeIndex=col,
             baseVisualShapeIndex=vis,
@@ -410,6 +556,9 @@ class PyBulletWorld:
             baseOrientation=quat.tolist(),
             physicsClientId=c,
         )
+        if self.exact_hulls:  # sharp edges and corners (the margin only rounds them)
+            p.changeDynamics(body_id, -1, collisionMargin=0.0, physicsClientId=c)
+        return body_id
 
     # -- configuration ----------------------------------------------------------------------
     def _check_open(self) -> None:
