@@ -238,9 +238,10 @@ class ExecutorConfig:
             margin puts every link pair 2 mm closer than planned, and the pairs the plan lets
             touch push on each other (measured with it on Talos' 0.35 m step-ladder plan:
             self-contact peaks of up to 43 kN -> 6.6 kN, largest slip 10.4 -> 5.6 mm, 27/27
-            segments either way; the car entry: 67 kN -> 0.4 kN, 10.6 -> 1.6 mm, 36/36). Off
-            by default: four tests that show what a feature is for lose the failure they
-            show without it (docs/execution.md, "Collision shapes without Bullet's margin").
+            segments either way; the car entry: 67 kN -> 0.4 kN, 10.6 -> 1.6 mm, 36/36). On
+            by default; four tests that show what a feature is for turn it off, the failure
+            they show without the feature being measured with the margin
+            (docs/execution.md, "Collision shapes without Bullet's margin").
         average_limit: the motors also keep the connector's sustained limit: the mean of each
             joint's applied torque over the trailing ``planner.connector.AVERAGE_WINDOW``
             (3 s) stays within ``tau_max`` (:class:`AverageLimiter`, like a drive's thermal
@@ -294,7 +295,7 @@ class ExecutorConfig:
     foot_servo: bool = True
     early_lift_load: float = 0.1
     sole_boxes: bool = True
-    exact_hulls: bool = False
+    exact_hulls: bool = True
     average_limit: bool = True
     foot_hold: float = FOOT_HOLD_OMEGA
     foot_hold_deadband: float = 0.002
@@ -783,8 +784,8 @@ class Executor:
     def _seat(self, q: np.ndarray, feet: Sequence[ContactState]) -> float:
         """Place the robot at ``q``, lifted out of the bodies its ``feet`` penetrate in PyBullet.
 
-        Talos's foot hulls reach 1.4 mm below its sole frames with Bullet's collision margin
-        (0.4 mm with ``ExecutorConfig.exact_hulls``), so a planned sole contact starts in
+        Talos's foot hulls reach 0.4 mm below its sole frames (1.4 mm with Bullet's collision
+        margin, ``ExecutorConfig.exact_hulls`` off), so a planned sole contact starts in
         penetration and the first step's impulse (measured at 1.4 mm: 576 and 931 N instead
         of 440 N per foot) pops the robot up. The robot is moved along the deepest point's
         contact normal by its depth; returns the depth [m].

@@ -25,8 +25,7 @@ changes it on the base link only (measured: ``getDynamicsInfo`` and the distance
 links unchanged). Unshrunk, PyBullet's link-link distances were 1.95-2.00 mm below those of the
 planner's hulls (:mod:`planner.collision`, the same hulls) and its link-body distances 1.0 mm
 below: the pairs the planner lets touch pushed on each other with kN forces. With
-``exact_hulls`` (an option, off by default) each mesh is replaced by its convex hull eroded by
-the margin
+``exact_hulls`` (the default) each mesh is replaced by its convex hull eroded by the margin
 (:func:`eroded_hull`), so that the eroded hull plus Bullet's margin is the planner's hull (up to
 rounded edges), URDF cylinders are loaded as Bullet's implicit cylinders rather than margin-grown
 hulls of a polygon (``URDF_USE_IMPLICIT_CYLINDER``), and the scene boxes get a zero margin
@@ -342,9 +341,9 @@ class PyBulletWorld:
             unchanged. For simulating contacts, not for checking the planner's collisions.
         exact_hulls: collision shapes whose surface is the planner's (module docstring,
             "Collision margin"): mesh hulls eroded by Bullet's margin (:func:`eroded_mesh_urdf`),
-            URDF cylinders implicit, scene bodies without a margin. ``False`` (the default)
-            loads the URDF's meshes as they are: every mesh hull 1 mm larger than the
-            planner's.
+            URDF cylinders implicit, scene bodies without a margin (the default).
+            ``False`` loads the URDF's meshes as they are: every mesh hull 1 mm larger than
+            the planner's.
 
     Attributes:
         robot: the robot profile.
@@ -363,7 +362,7 @@ class PyBulletWorld:
         gui: bool = False,
         timestep: float = 1e-3,
         sole_boxes: bool = False,
-        exact_hulls: bool = False,
+        exact_hulls: bool = True,
     ):
         self.robot = robot
         self.sole_boxes = bool(sole_boxes)

@@ -300,7 +300,8 @@ def test_hand_servo_makes_the_grasp_the_base_drift_would_miss():
     assert traj.contact_feasible.all()
     landing = {}
     for servo in (False, True):
-        cfg = ExecutorConfig(hand_servo=servo, average_limit=False)
+        # measured with Bullet's margin: with exact hulls 3.6 mm without the servo, 0.3 with
+        cfg = ExecutorConfig(hand_servo=servo, average_limit=False, exact_hulls=False)
         rep = execute(robot, traj, scene.bodies, cfg)
         landing[servo] = rep.landing_error
         if servo:

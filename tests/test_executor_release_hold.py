@@ -86,8 +86,9 @@ def test_release_hold_keeps_the_unloading_foot_from_sliding():
     robot, bodies, _, _ = left_foot_release()
     tr = release_trajectory()
     k = [c.limb for c in tr.contacts].index("left_foot")
-    held = execute(robot, tr, bodies, ExecutorConfig(release_hold=100.0))
-    free = execute(robot, tr, bodies, ExecutorConfig(release_hold=0.0))
+    # measured with Bullet's margin: with exact hulls the free foot slips 11.9 mm and succeeds
+    held = execute(robot, tr, bodies, ExecutorConfig(release_hold=100.0, exact_hulls=False))
+    free = execute(robot, tr, bodies, ExecutorConfig(release_hold=0.0, exact_hulls=False))
     assert held.success, held.reason
     assert held.max_slip["left_foot"] < 0.01
     loaded = held.wrenches[:, k, 2] > 40.0

@@ -97,9 +97,9 @@ def test_pybullet_distances_are_the_planners(robot):
 
 
 def test_without_exact_hulls_pybullet_is_closer_by_the_margins(robot):
-    """By default (the URDF's meshes as they are) each mesh hull carries Bullet's margin: self
-    pairs of two meshes are 2 margins closer than in coal (the median), a mesh link and the
-    post 1 margin (spheres, boxes and implicit cylinders keep theirs inside)."""
+    """Without ``exact_hulls`` (the URDF's meshes as they are) each mesh hull carries Bullet's
+    margin: self pairs of two meshes are 2 margins closer than in coal (the median), a mesh
+    link and the post 1 margin (spheres, boxes and implicit cylinders keep theirs inside)."""
     off = _offsets(robot, robot.q_reference, exact_hulls=False)
     self_off = [v for (a, b), v in off.items() if b not in ("floor", "post")]
     assert np.median(self_off) == pytest.approx(-2 * URDF_HULL_MARGIN, abs=1e-4)
