@@ -871,6 +871,17 @@ class MotionPath:
         """
         if points < 1:
             raise InvalidInput("points", points, "must be >= 1")
+        bodies = tuple(bodies)
+        key = (tuple(id(b) for b in bodies), points)
+        hit = self._clearances.get(key)  # the same path checked again (a retry, playback)
+        if hit is not None and all(x is y for x, y in zip(hit[0], bodies, strict=True)):
+            return hit[1]
+        out = self._spline_clearance(bodies, points)
+        self._clearances[key] = (bodies, out)
+        return out
+
+    def _spline_clearance(self, bodies: tuple, points: int) -> SplineClearance:
+        """:meth:`spline_clearance`, computed."""
         checker = collision_checker(self._robot, bodies)
         held = list(self.contacts)
         if self.swing is not None:
@@ -923,6 +934,8 @@ class MotionPath:
 
     _model: object = field(default=None, repr=False, compare=False)
     _robot: Robot | None = field(default=None, repr=False, compare=False)
+    #: :meth:`spline_clearance`'s results kept: (body ids, points) -> (bodies, result)
+    _clearances: dict = field(default_factory=dict, init=False, repr=False, compare=False)
     #: Path parameter at which released contacts carry no load and their limbs lift off
     #: (1: held to the end, the end key pose keeps the limb on its contact).
     release: float = 1.0
