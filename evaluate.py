@@ -97,6 +97,11 @@ def parse_args(argv=None) -> argparse.Namespace:
         p.error(f"unknown selectors {sorted(bad)}; valid: {', '.join(SELECTORS)}")
     if args.walls < 1 or args.workers < 1:
         p.error("--walls and --workers must be >= 1")
+    for flag, v in (("--first-seed", args.first_seed), ("--seed", args.seed)):
+        if v < 0:
+            p.error(f"{flag} must be a non-negative integer, got {v}")
+    if args.env_kwargs is not None and not isinstance(args.env_kwargs, dict):
+        p.error(f"--env-kwargs must be a JSON object, got {args.env_kwargs!r}")
     return args
 
 

@@ -186,6 +186,8 @@ def parse_args(argv=None) -> Args:
         p.error(f"--algo must be one of {ALGOS}, got {args.algo!r}")
     if not 1 <= args.n_envs <= os.cpu_count() * 4:
         p.error(f"--n-envs must be >= 1, got {args.n_envs}")
+    if not 0 <= args.seed < 2**31:  # SB3 seeds numpy, torch and the envs from it
+        p.error(f"--seed must be an integer in [0, 2**31), got {args.seed}")
     return args
 
 

@@ -316,6 +316,8 @@ def plan_main(argv=None) -> int:
         ):
             if value < 1:
                 raise InvalidInput(flag, value, "must be at least 1")
+        if not args.max_time > 0:  # NaN fails too
+            raise InvalidInput("--max-time", args.max_time, "must be positive [s]")
         if args.seed is not None:
             params["seed"] = args.seed
         scene = make_scene(args.scene, **params)

@@ -64,7 +64,7 @@ from planner.connector import (
     segment_timing,
     transition_key,
 )
-from planner.contact import ContactState, contact_from_candidate
+from planner.contact import F_CST_SCALINGS, ContactState, contact_from_candidate
 from planner.exceptions import InfeasibleStance, InvalidInput, PlannerError
 from planner.ik import solve_ik
 from planner.optimizer import (
@@ -230,6 +230,70 @@ class SequencerConfig:
     connect_check: bool = False
     connect_max_joint_step: float = RETRY_MAX_JOINT_STEP
     connect_max_penetration: float = SPLINE_PENETRATION
+
+    def __post_init__(self):
+        if not isinstance(self.optimizer, OptimizerConfig):
+            raise InvalidInput("optimizer", self.optimizer, "must be an OptimizerConfig")
+        order = self.limb_order
+        if isinstance(order, str) or not isinstance(order, Sequence) or not order:
+            raise InvalidInput("limb_order", order, f"must be a non-empty sequence of {LIMBS}")
+        unknown = [lb for lb in order if lb not in LIMBS]
+        if unknown or len(set(order)) != len(order):
+            raise InvalidInput("limb_order", order, f"must name each of {LIMBS} at most once")
+        object.__setattr__(self, "limb_order", tuple(order))
+        for name, low in _INT_FIELDS.items():
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, int | np.integer) or v < low:
+                raise InvalidInput(name, v, f"must be an integer >= {low}")
+        for name, check, what in _FLOAT_FIELDS:
+            v = getattr(self, name)
+            ok = isinstance(v, int | float | np.number) and not isinstance(v, bool)
+            if not ok or np.isnan(v) or not check(float(v)):
+                raise InvalidInput(name, v, what)
+        if self.goal_height is not None and not (
+            isinstance(self.goal_height, int | float | np.number)
+            and not isinstance(self.goal_height, bool)
+            and np.isfinite(self.goal_height)
+        ):
+            raise InvalidInput("goal_height", self.goal_height, "must be None or a finite number")
+        if self.f_cst_scaling not in F_CST_SCALINGS:
+            raise InvalidInput(
+                "f_cst_scaling", self.f_cst_scaling, f"must be one of {F_CST_SCALINGS}"
+            )
+        if not isinstance(self.start_stance, str) or not self.start_stance:
+            raise InvalidInput("start_stance", self.start_stance, "must be a stance name")
+        for name in _BOOL_FIELDS:
+            if not isinstance(getattr(self, name), bool | np.bool_):
+                raise InvalidInput(name, getattr(self, name), "must be true or false")
+
+
+# SequencerConfig's checks: integer fields and their least value; number fields (NaN never)
+_INT_FIELDS = {
+    "max_states": 1,
+    "max_backtracks": 0,
+    "max_candidates": 1,
+    "reach_iterations": 0,
+    "ik_max_iterations": 1,
+    "ik_stall_iterations": 1,
+    "reach_steps": 0,
+    "torque_iterations": 0,
+}
+_FLOAT_FIELDS = (
+    ("max_time", lambda v: v > 0, "must be positive [s] (inf: no time budget)"),
+    ("approach_distance", lambda v: 0 <= v < np.inf, "must be finite and >= 0 [m]"),
+    ("torque_weight", lambda v: 0 <= v < np.inf, "must be finite and >= 0"),
+    ("torque_trust_region", lambda v: 0 < v < np.inf, "must be finite and positive"),
+    ("approach_clearance", lambda v: 0 <= v < np.inf, "must be finite and >= 0 [m]"),
+    ("connect_max_joint_step", lambda v: 0 < v < np.inf, "must be finite and positive [rad]"),
+    ("connect_max_penetration", np.isfinite, "must be finite [m]"),
+)
+_BOOL_FIELDS = (
+    "torque_posture",
+    "remove_touching",
+    "lift_off_check",
+    "skip_failed_removes",
+    "connect_check",
+)
 
 
 def sequencer_config_from_dict(data: dict) -> SequencerConfig:

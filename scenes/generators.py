@@ -692,8 +692,8 @@ def rock_wall(
     """
     if seed is None:
         seed = int(np.random.SeedSequence().entropy % (2**63))
-    if isinstance(seed, bool) or not isinstance(seed, int | np.integer):
-        raise InvalidInput("seed", seed, "must be an integer or None")
+    if isinstance(seed, bool) or not isinstance(seed, int | np.integer) or seed < 0:
+        raise InvalidInput("seed", seed, "must be a non-negative integer or None")
     seed = int(seed)
     params = dict(locals())
     if isinstance(n_rocks, bool) or not isinstance(n_rocks, int) or n_rocks < 0:

@@ -124,6 +124,13 @@ def test_plan_command_budgets_and_lift_off_check(tmp_path, capsys, monkeypatch):
     assert "--max-states" in capsys.readouterr().err
     assert plan_main([*base, "--max-backtracks", "0", "--out", str(tmp_path)]) == 2
     assert "--max-backtracks" in capsys.readouterr().err
+    for bad in ("-5", "0", "nan"):  # a time budget that cannot be met was accepted
+        assert plan_main([*base, "--max-time", bad, "--out", str(tmp_path / "t")]) == 2
+        assert "--max-time" in capsys.readouterr().err
+    rock = ["--scene", "rock_wall", "--seed", "-3", "--no-pictures", "--out", str(tmp_path / "r")]
+    assert plan_main(rock) == 2  # it was numpy's traceback
+    assert "invalid seed: must be a non-negative integer" in capsys.readouterr().err
+    assert not (tmp_path / "t").exists() and not (tmp_path / "r").exists()
     seen = []
 
     def fake_plan(scene, robot, config):

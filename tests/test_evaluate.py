@@ -148,3 +148,27 @@ def test_evaluate_names_bad_env_kwargs_before_any_run(tmp_path, kwargs, words):
     for w in words:
         assert w in r.stderr
     assert not out.exists()
+
+
+@pytest.mark.parametrize(
+    ("argv", "words"),
+    [
+        (["--first-seed", "-1"], ("--first-seed", "non-negative")),
+        (["--seed", "-2"], ("--seed", "non-negative")),
+        (["--env-kwargs", "[1]"], ("--env-kwargs", "JSON object")),
+    ],
+)
+def test_evaluate_names_bad_arguments(capsys, argv, words):
+    """A negative wall seed and env kwargs that are not a JSON object exit 2 with one line
+    naming the flag (they were tracebacks from numpy and from ``dict()``)."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("evaluate_cli", ROOT / "evaluate.py")
+    evaluate = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(evaluate)
+    with pytest.raises(SystemExit) as info:
+        evaluate.parse_args(argv)
+    assert info.value.code == 2
+    err = capsys.readouterr().err
+    for w in words:
+        assert w in err

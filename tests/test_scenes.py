@@ -405,6 +405,17 @@ def test_rock_wall_is_seeded():
     assert not np.allclose([r.position for r in _rocks(a)], [r.position for r in _rocks(c)])
 
 
+@pytest.mark.parametrize("seed", [-1, 2.0, True, "3"])
+def test_rock_wall_names_a_bad_seed(seed):
+    """A negative seed (numpy's ``ValueError`` from inside the generator before) or one that
+    is not an integer raises InvalidInput naming ``seed``."""
+    from planner.exceptions import InvalidInput
+
+    with pytest.raises(InvalidInput) as info:
+        make_scene("rock_wall", seed=seed)
+    assert info.value.field in ("seed", "rock_wall.seed")
+
+
 def test_rock_wall_count_and_size_parameters_are_respected():
     """``n_rocks`` cubes, the first ``footholds`` with edges within ``foothold_size``, the
     others within ``size_range``, all partly embedded in the wall."""

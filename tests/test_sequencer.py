@@ -268,3 +268,41 @@ def test_rock_footholds_are_offered_by_the_column_above_the_sole():
         differ += at_sole != _column_blocked(scene, c.position, c.normal)
         assert (c.name in offered) == (not at_sole), c.name
     assert differ > 0
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "field"),
+    [
+        ({"max_time": -1.0}, "max_time"),
+        ({"max_time": float("nan")}, "max_time"),
+        ({"max_states": 0}, "max_states"),
+        ({"max_states": 2.5}, "max_states"),
+        ({"max_backtracks": -1}, "max_backtracks"),
+        ({"max_candidates": True}, "max_candidates"),
+        ({"approach_distance": float("inf")}, "approach_distance"),
+        ({"connect_max_penetration": float("nan")}, "connect_max_penetration"),
+        ({"goal_height": float("nan")}, "goal_height"),
+        ({"limb_order": ("right_hand", "tail")}, "limb_order"),
+        ({"limb_order": ("right_hand", "right_hand")}, "limb_order"),
+        ({"limb_order": "right_hand"}, "limb_order"),
+        ({"f_cst_scaling": "weight"}, "f_cst_scaling"),
+        ({"connect_check": "yes"}, "connect_check"),
+        ({"optimizer": {"max_iterations": 5}}, "optimizer"),
+    ],
+)
+def test_sequencer_config_names_bad_fields(kwargs, field):
+    """A budget that cannot be met, NaN, a wrong type or an unknown limb raises InvalidInput
+    naming the field when the config is made (a negative max_time was accepted and stopped
+    every search at once; an unknown limb failed deep inside the search)."""
+    from planner.exceptions import InvalidInput
+
+    with pytest.raises(InvalidInput) as info:
+        SequencerConfig(**kwargs)
+    assert info.value.field == field
+
+
+def test_sequencer_config_accepts_its_documented_ranges():
+    """No time budget (inf), no backtracking (0), a subset of the limbs given as a list (kept
+    as a tuple) are valid."""
+    cfg = SequencerConfig(max_time=float("inf"), max_backtracks=0, limb_order=["left_hand"])
+    assert cfg.limb_order == ("left_hand",) and cfg.max_time == float("inf")

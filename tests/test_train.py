@@ -73,6 +73,7 @@ def test_settings_precedence_defaults_yaml_command_line(tmp_path):
         ("", ["--n-steps", "0"], ("--n-steps", "> 0")),
         ("", ["--net-arch", "64", "0"], ("--net-arch",)),
         ("", ["--env-kwargs", "[1]"], ("--env-kwargs", "JSON object")),
+        ("", ["--seed", "-1"], ("--seed", "[0, 2**31)")),
         ("learning_rate: fast\n", [], ("--learning-rate", "'fast'")),
         ("- a list\n", [], ("mapping",)),
         (None, [], ("No such file",)),
