@@ -28,8 +28,9 @@ from functools import cached_property
 
 import numpy as np
 
-from planner.exceptions import InvalidInput
+from planner.exceptions import InvalidInput, LimbNotFound
 from planner.geometry import _readonly, check_rotation
+from planner.robot import LIMBS
 
 #: Mass [kg] of HRP-2, the robot for which the paper's F_cst values were chosen.
 HRP2_MASS = 58.0
@@ -268,8 +269,13 @@ def contact_from_candidate(limb: str, candidate, robot_mass: float, f_cst_scalin
             F0 = 77.8 N, close to the 80 N of the authors' own code); ``"literal"`` keeps the
             paper's values.
     """
+    if limb not in LIMBS:
+        raise LimbNotFound(limb, LIMBS)
     if f_cst_scaling not in F_CST_SCALINGS:
         raise InvalidInput("f_cst_scaling", f_cst_scaling, f"must be one of {F_CST_SCALINGS}")
+    number = isinstance(robot_mass, int | float | np.number) and not isinstance(robot_mass, bool)
+    if not (number and 0 < robot_mass < np.inf):
+        raise InvalidInput("robot_mass", robot_mass, "must be finite and positive [kg]")
     limits = candidate.limits
     if f_cst_scaling == "mass":
         factor = robot_mass / HRP2_MASS

@@ -174,6 +174,23 @@ def _com_weights(com_weights: tuple) -> tuple[np.ndarray, np.ndarray]:
     return out
 
 
+@lru_cache(maxsize=64)
+def _check_settings(max_iterations, stall_iterations, *tolerances) -> None:
+    """Raise InvalidInput on an iteration cap below 1, a contact or CoM tolerance that is not
+    finite and positive, or a clearance tolerance that is not finite and >= 0 (a NaN
+    tolerance made every comparison false: no iterate ever converged)."""
+    for name, v in (("max_iterations", max_iterations), ("stall_iterations", stall_iterations)):
+        if isinstance(v, bool) or not isinstance(v, int | np.integer) or v < 1:
+            raise InvalidInput(name, v, "must be an integer >= 1")
+    names = ("position_tol", "rotation_tol", "com_tol", "clearance_tol")
+    for name, v in zip(names, tolerances, strict=True):
+        number = isinstance(v, int | float | np.number) and not isinstance(v, bool)
+        low_ok = number and (v >= 0 if name == "clearance_tol" else v > 0)
+        if not (low_ok and v < np.inf):
+            what = "finite and >= 0 [m]" if name == "clearance_tol" else "finite and positive"
+            raise InvalidInput(name, v, f"must be {what}")
+
+
 def _check_inputs(robot, contacts, com_target, com_weights, solver):
     _check_contacts(robot, contacts)
     if isinstance(com_weights, tuple):
@@ -580,6 +597,9 @@ def solve_ik(
     """
     contacts = tuple(contacts)
     w_com, target = _check_inputs(robot, contacts, com_target, com_weights, solver)
+    _check_settings(
+        max_iterations, stall_iterations, position_tol, rotation_tol, com_tol, clearance_tol
+    )
     m = robot.model
     q = robot.check_configuration(q_init, "q_init").copy()
     q_lo, q_hi = _actuated_limits(robot)

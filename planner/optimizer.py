@@ -122,6 +122,32 @@ class OptimizerConfig:
                 raise InvalidInput(name, v, "must be finite and non-negative")
         if self.max_iterations < 1:
             raise InvalidInput("max_iterations", self.max_iterations, "must be >= 1")
+        for name, low in _INT_FIELDS.items():
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, int | np.integer) or v < low:
+                raise InvalidInput(name, v, f"must be an integer >= {low}")
+        for name in (
+            "torque_weight",
+            "free_limb_hold",
+            "fd_step",
+            "violation_penalty",
+            "scan_step",
+        ):
+            v = getattr(self, name)
+            if not np.isfinite(v) or v < 0:
+                raise InvalidInput(name, v, "must be finite and non-negative")
+        if not isinstance(self.fd_fallback, bool | np.bool_):
+            raise InvalidInput("fd_fallback", self.fd_fallback, "must be true or false")
+
+
+# OptimizerConfig's integer fields and their least value
+_INT_FIELDS = {
+    "max_iterations": 1,
+    "patience": 0,
+    "ik_max_iterations": 1,
+    "max_halvings": 0,
+    "scan_steps": 0,
+}
 
 
 @dataclass(frozen=True)

@@ -132,3 +132,22 @@ def test_friction_cone_round_trips_and_rejects_unknown_names():
     assert "friction_cone" not in TFMLimits().to_dict()  # plan files unchanged by default
     with pytest.raises(InvalidInput, match=r"friction_cone.*pyramid"):
         TFMLimits(friction_cone="circle")
+
+
+def test_contact_from_candidate_names_an_unknown_limb_and_a_bad_mass():
+    """An unknown limb raises LimbNotFound listing the valid ones; a mass that is not finite
+    and positive raises InvalidInput naming ``robot_mass`` (it was reported as a negative
+    ``f_cst``, or as a NaN ``f0``)."""
+    from planner.contact import contact_from_candidate
+    from planner.exceptions import LimbNotFound
+    from scenes import make_scene
+
+    cand = make_scene("step_ladder").candidates[0]
+    with pytest.raises(LimbNotFound, match="right_hand"):
+        contact_from_candidate("tail", cand, 90.0)
+    for mass in (-1.0, 0.0, float("nan"), True):
+        with pytest.raises(InvalidInput) as info:
+            contact_from_candidate(cand.limbs[0], cand, mass)
+        assert info.value.field == "robot_mass"
+    c = contact_from_candidate(cand.limbs[0], cand, 58.0)  # HRP-2's mass: the paper's values
+    assert np.allclose(c.limits.f_cst, cand.limits.f_cst)

@@ -165,6 +165,26 @@ def test_nan_inputs_raise_invalid_input_naming_the_field():
         ContactState("left_foot", [np.nan, 0.0, 0.0], np.eye(3))
 
 
+@pytest.mark.parametrize(
+    ("kwargs", "field"),
+    [
+        ({"max_iterations": 0}, "max_iterations"),
+        ({"stall_iterations": 2.5}, "stall_iterations"),
+        ({"position_tol": float("nan")}, "position_tol"),
+        ({"rotation_tol": 0.0}, "rotation_tol"),
+        ({"com_tol": float("inf")}, "com_tol"),
+        ({"clearance_tol": -1e-3}, "clearance_tol"),
+    ],
+)
+def test_bad_iteration_caps_and_tolerances_are_named(kwargs, field):
+    """An iteration cap below 1 or a NaN, zero or infinite tolerance raises InvalidInput
+    naming it (a NaN tolerance was accepted: no iterate could ever converge)."""
+    robot = load_robot("talos")
+    with pytest.raises(InvalidInput) as info:
+        solve_ik(robot, [_target(robot, "left_foot")], None, robot.q_reference, **kwargs)
+    assert info.value.field == field
+
+
 def test_warm_start_needs_far_fewer_iterations():
     """Re-solving with the CoM moved by 13 mm from the previous solution takes few iterations."""
     robot = load_robot("talos")

@@ -111,6 +111,25 @@ def test_bad_input(balance):
         optimize_robot_state(robot, contacts, q, scene.bodies)
 
 
+@pytest.mark.parametrize(
+    ("kwargs", "field"),
+    [
+        ({"patience": -1}, "patience"),
+        ({"max_iterations": 2.5}, "max_iterations"),
+        ({"max_halvings": True}, "max_halvings"),
+        ({"ik_max_iterations": 0}, "ik_max_iterations"),
+        ({"fd_step": float("nan")}, "fd_step"),
+        ({"fd_fallback": "no"}, "fd_fallback"),
+    ],
+)
+def test_config_names_bad_fields(kwargs, field):
+    """Negative, fractional, boolean-for-integer, NaN and wrong-type settings raise
+    InvalidInput naming the field when the config is made."""
+    with pytest.raises(InvalidInput) as info:
+        OptimizerConfig(**kwargs)
+    assert info.value.field == field
+
+
 def test_free_limb_is_held_where_it_was(balance):
     """The limb without contact (left foot) stays within 5 mm / 1 deg of its starting pose."""
     import pinocchio as pin
