@@ -239,8 +239,9 @@ class ExecutorConfig:
             touch push on each other (measured with it on Talos' 0.35 m step-ladder plan:
             self-contact peaks of up to 43 kN -> 6.6 kN, largest slip 10.4 -> 5.6 mm, 27/27
             segments either way; the car entry: 67 kN -> 0.4 kN, 10.6 -> 1.6 mm, 36/36; the
-            0.6 x step-ladder plan 17/21 instead of 18/21: segment 4's hand swing slips its
-            feet 50 mm instead of 16.8 and misses the grasp). On by default; four tests that
+            0.6 x step-ladder plan 17/21 instead of 18/21: segment 4's hand swing, planned
+            at 1.00 of the instantaneous limit, saturates the swinging elbow, slips the feet
+            50 mm instead of 16.8 and misses the grasp). On by default; four tests that
             show what a feature is for turn it off, the failure they show without the
             feature being measured with the margin (docs/execution.md, "Collision shapes
             without Bullet's margin").
