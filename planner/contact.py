@@ -28,6 +28,7 @@ from functools import cached_property
 
 import numpy as np
 
+from planner.checks import is_real
 from planner.exceptions import InvalidInput, LimbNotFound
 from planner.geometry import _readonly, check_rotation
 from planner.robot import LIMBS
@@ -273,8 +274,7 @@ def contact_from_candidate(limb: str, candidate, robot_mass: float, f_cst_scalin
         raise LimbNotFound(limb, LIMBS)
     if f_cst_scaling not in F_CST_SCALINGS:
         raise InvalidInput("f_cst_scaling", f_cst_scaling, f"must be one of {F_CST_SCALINGS}")
-    number = isinstance(robot_mass, int | float | np.number) and not isinstance(robot_mass, bool)
-    if not (number and 0 < robot_mass < np.inf):
+    if not (is_real(robot_mass) and 0 < robot_mass < np.inf):
         raise InvalidInput("robot_mass", robot_mass, "must be finite and positive [kg]")
     limits = candidate.limits
     if f_cst_scaling == "mass":

@@ -39,6 +39,7 @@ import numpy as np
 import pinocchio as pin
 import qpsolvers
 
+from planner.checks import check_integer, is_real
 from planner.collision import CollisionChecker
 from planner.contact import ContactState
 from planner.daqp_direct import solve_daqp
@@ -179,13 +180,11 @@ def _check_settings(max_iterations, stall_iterations, *tolerances) -> None:
     """Raise InvalidInput on an iteration cap below 1, a contact or CoM tolerance that is not
     finite and positive, or a clearance tolerance that is not finite and >= 0 (a NaN
     tolerance made every comparison false: no iterate ever converged)."""
-    for name, v in (("max_iterations", max_iterations), ("stall_iterations", stall_iterations)):
-        if isinstance(v, bool) or not isinstance(v, int | np.integer) or v < 1:
-            raise InvalidInput(name, v, "must be an integer >= 1")
+    check_integer("max_iterations", max_iterations, 1)
+    check_integer("stall_iterations", stall_iterations, 1)
     names = ("position_tol", "rotation_tol", "com_tol", "clearance_tol")
     for name, v in zip(names, tolerances, strict=True):
-        number = isinstance(v, int | float | np.number) and not isinstance(v, bool)
-        low_ok = number and (v >= 0 if name == "clearance_tol" else v > 0)
+        low_ok = is_real(v) and (v >= 0 if name == "clearance_tol" else v > 0)
         if not (low_ok and v < np.inf):
             what = "finite and >= 0 [m]" if name == "clearance_tol" else "finite and positive"
             raise InvalidInput(name, v, f"must be {what}")

@@ -32,6 +32,7 @@ import numpy as np
 import pinocchio as pin
 
 from planner.brlv import brlv_wrenches
+from planner.checks import check_integer
 from planner.contact import ContactState
 from planner.exceptions import InfeasibleStance, InvalidInput
 from planner.geometry import Body
@@ -123,9 +124,7 @@ class OptimizerConfig:
         if self.max_iterations < 1:
             raise InvalidInput("max_iterations", self.max_iterations, "must be >= 1")
         for name, low in _INT_FIELDS.items():
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, int | np.integer) or v < low:
-                raise InvalidInput(name, v, f"must be an integer >= {low}")
+            check_integer(name, getattr(self, name), low)
         for name in (
             "torque_weight",
             "free_limb_hold",

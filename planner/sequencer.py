@@ -52,6 +52,7 @@ import numpy as np
 import pinocchio as pin
 
 from planner.brlv import compute_brlv
+from planner.checks import check_integer, is_real
 from planner.connector import (
     LIFT_OFF_FRACTIONS,
     RETRY_MAX_JOINT_STEP,
@@ -242,20 +243,14 @@ class SequencerConfig:
             raise InvalidInput("limb_order", order, f"must name each of {LIMBS} at most once")
         object.__setattr__(self, "limb_order", tuple(order))
         for name, low in _INT_FIELDS.items():
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, int | np.integer) or v < low:
-                raise InvalidInput(name, v, f"must be an integer >= {low}")
+            check_integer(name, getattr(self, name), low)
         for name, check, what in _FLOAT_FIELDS:
             v = getattr(self, name)
-            ok = isinstance(v, int | float | np.number) and not isinstance(v, bool)
-            if not ok or np.isnan(v) or not check(float(v)):
+            if not is_real(v) or np.isnan(v) or not check(float(v)):
                 raise InvalidInput(name, v, what)
-        if self.goal_height is not None and not (
-            isinstance(self.goal_height, int | float | np.number)
-            and not isinstance(self.goal_height, bool)
-            and np.isfinite(self.goal_height)
-        ):
-            raise InvalidInput("goal_height", self.goal_height, "must be None or a finite number")
+        g = self.goal_height
+        if g is not None and not (is_real(g) and np.isfinite(g)):
+            raise InvalidInput("goal_height", g, "must be None or a finite number")
         if self.f_cst_scaling not in F_CST_SCALINGS:
             raise InvalidInput(
                 "f_cst_scaling", self.f_cst_scaling, f"must be one of {F_CST_SCALINGS}"
