@@ -32,7 +32,7 @@ import numpy as np
 import pinocchio as pin
 
 from planner.brlv import brlv_wrenches
-from planner.checks import check_integer
+from planner.checks import check_integer, is_real
 from planner.contact import ContactState
 from planner.exceptions import InfeasibleStance, InvalidInput
 from planner.geometry import Body
@@ -115,31 +115,32 @@ class OptimizerConfig:
         check_solver(self.solver)
         for name in ("ik_position_tol", "ik_rotation_tol", "ik_com_tol"):
             v = getattr(self, name)
-            if not np.isfinite(v) or v <= 0:
+            if not is_real(v) or not np.isfinite(v) or v <= 0:
                 raise InvalidInput(name, v, "must be finite and positive")
-        for name in ("gamma", "com_gain", "max_step", "min_step", "min_improvement"):
+        for name in _NON_NEGATIVE_FIELDS:
             v = getattr(self, name)
-            if not np.isfinite(v) or v < 0:
+            if not is_real(v) or not np.isfinite(v) or v < 0:
                 raise InvalidInput(name, v, "must be finite and non-negative")
-        if self.max_iterations < 1:
-            raise InvalidInput("max_iterations", self.max_iterations, "must be >= 1")
         for name, low in _INT_FIELDS.items():
             check_integer(name, getattr(self, name), low)
-        for name in (
-            "torque_weight",
-            "free_limb_hold",
-            "fd_step",
-            "violation_penalty",
-            "scan_step",
-        ):
-            v = getattr(self, name)
-            if not np.isfinite(v) or v < 0:
-                raise InvalidInput(name, v, "must be finite and non-negative")
         if not isinstance(self.fd_fallback, bool | np.bool_):
             raise InvalidInput("fd_fallback", self.fd_fallback, "must be true or false")
 
 
-# OptimizerConfig's integer fields and their least value
+# OptimizerConfig's checks: number fields that must be finite and >= 0; integer fields and
+# their least value
+_NON_NEGATIVE_FIELDS = (
+    "gamma",
+    "com_gain",
+    "max_step",
+    "min_step",
+    "min_improvement",
+    "torque_weight",
+    "free_limb_hold",
+    "fd_step",
+    "violation_penalty",
+    "scan_step",
+)
 _INT_FIELDS = {
     "max_iterations": 1,
     "patience": 0,
