@@ -87,6 +87,10 @@ class OptimizerConfig:
             no hand released); car entry at 1.0 x, 28 states / 3 backtracks (default 37 /
             30); step ladder at 0.6 x, no plan (16 states, backtracking exhausted; default
             22 states): so the defaults stay the IK's.
+
+    Raises:
+        SolverNotFound: ``solver`` is not available.
+        InvalidInput: a field of the wrong type, NaN, or out of its range, naming it.
     """
 
     solver: str = "daqp"

@@ -204,6 +204,11 @@ class SequencerConfig:
             a fall) jumped 0.76 rad; at 0.3 rad a 34-state plan (466 generated, 98
             backtracks) with one failing segment (a foot swing, a fall); at 0.5, 36 of 36.
         connect_max_penetration: see ``connect_check`` [m].
+
+    Raises:
+        InvalidInput: a field of the wrong type, NaN, or out of its range (e.g. a
+            ``max_time`` that is not positive, an unknown or repeated limb in
+            ``limb_order``), naming the field.
     """
 
     optimizer: OptimizerConfig = field(default_factory=lambda: OptimizerConfig(max_iterations=20))
