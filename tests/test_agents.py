@@ -119,6 +119,8 @@ class _Payload:
         return (os.system, (f"touch {self.marker}",))
 
 
+# torch warns that the evil file's pickle protocol is not its default: expected here
+@pytest.mark.filterwarnings("ignore:Detected pickle protocol:UserWarning")
 def test_policy_file_with_pickled_payload_is_refused_unexecuted(policy_dir, tmp_path):
     """A policy.pth carrying a pickled callable is refused and its payload never runs."""
     marker = tmp_path / "pwned"
