@@ -364,13 +364,11 @@ class CollisionChecker:
         # (x of every body, then y, then z)
         self._body_axes = self._body_rot.transpose(1, 2, 0).reshape(3, -1)
         self._body_offset = np.einsum("bj,bjk->kb", self._bpos, self._body_rot).ravel()
-        # the same columns: half sizes, the cylinders' x and y columns and radii, and the
-        # (3 B, B) sum of each body's x, y and z columns
+        # the same columns: half sizes, the cylinders' x and y columns and radii
         self._body_half_flat = self._body_half.T.ravel()
         self._cyl_x = np.flatnonzero(self._body_cyl)
         self._cyl_y = self._cyl_x + n_b
         self._cyl_radius = self._body_half[self._cyl_x, 0]
-        self._sum_axes = np.tile(np.eye(n_b), (3, 1))
         self._env_pad = self.shapes.radii[:, None] + CENTRE_SLACK  # (S, 1)
         self._gap = np.empty(len(self._pair_ga))  # scratch, flat pairs
         self._pair_motion = np.empty(len(self._pair_ga))  # scratch, flat pairs
@@ -504,7 +502,9 @@ class CollisionChecker:
         """Signed distances [m] (S, B) of the points ``c`` [m] (S, 3), world, to the bodies
         (positive outside), as :meth:`planner.geometry.Box.signed_distance` and
         :meth:`planner.geometry.Cylinder.signed_distance` compute them (component by
-        component: numpy's reductions over an axis of 3 cost more than the rest)."""
+        component, on the x, y and z column blocks: numpy's reductions over an axis of 3
+        cost more than the rest, and a (3 B, B) summing matrix grows with B squared: 1.05 ms
+        instead of 0.16 ms a call for the rock wall's 152 bodies)."""
         n_b = len(self.bodies)
         local = c @ self._body_axes - self._body_offset  # (S, 3 B): x of every body, y, z
         q = np.abs(local)
@@ -514,10 +514,31 @@ class CollisionChecker:
             x, y = local[:, cx], local[:, cy]
             q[:, cx] = np.sqrt(x * x + y * y) - self._cyl_radius
             q[:, cy] = -np.inf
-        inside = np.minimum(q.reshape(len(c), 3, n_b).max(axis=1), 0.0)
+        qx, qy, qz = q[:, :n_b], q[:, n_b : 2 * n_b], q[:, 2 * n_b :]  # views
+        inside = np.minimum(np.maximum(np.maximum(qx, qy), qz), 0.0)
         np.maximum(q, 0.0, out=q)
         q *= q
-        return np.sqrt(q @ self._sum_axes) + inside  # outside: norm of the positive excess
+        out = qx + qy  # outside: norm of the positive excess
+        out += qz
+        np.sqrt(out, out=out)
+        out += inside
+        return out
+
+    def bodies_near(self, points: np.ndarray, distance: float) -> list[int]:
+        """Indices of the bodies within ``distance`` [m] (signed: <=) of any of ``points``
+        [m] (N, 3), world, by :meth:`planner.geometry.Box.signed_distance` (or the
+        cylinder's). Only bodies whose bounding sphere comes within ``distance`` of a point
+        are measured (the rock wall's 152 bodies cost 7 ms a call otherwise)."""
+        pts = np.atleast_2d(np.asarray(points, dtype=float))
+        if not len(self.bodies):
+            return []
+        centre = np.sqrt(((pts[:, None, :] - self._bpos[None]) ** 2).sum(axis=2)).min(axis=0)
+        maybe = np.flatnonzero(centre - self._brad <= distance + 1e-9)
+        return [
+            int(i)
+            for i in maybe
+            if float(np.min(self.bodies[i].signed_distance(pts)[0])) <= distance
+        ]
 
     def _candidates(
         self, data, ignore_limbs, activation, self_collision, gaps: bool = True, key=None

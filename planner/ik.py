@@ -295,11 +295,7 @@ def touched_bodies(checker, contacts, touch_distance):
         lx, ly = float(c.limits.l_x), float(c.limits.l_y)
         offsets = np.array([[0, 0], [lx, 0], [-lx, 0], [0, ly], [0, -ly]], dtype=float)
         pts = c.position + offsets @ c.rotation[:, :2].T
-        near = [
-            i
-            for i, b in enumerate(checker.bodies)
-            if float(np.min(b.signed_distance(pts)[0])) <= touch_distance
-        ]
+        near = checker.bodies_near(pts, touch_distance)
         if near:
             out[c.limb] = tuple(near)
     out = MappingProxyType(out)  # read-only: the checker caches its filter by identity

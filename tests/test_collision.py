@@ -397,6 +397,49 @@ def test_centre_body_distances_bound_the_exact_environment_distances(talos):
     assert worst <= 0.0, worst
 
 
+def test_centre_body_distances_on_many_bodies_equal_each_bodys_own(talos):
+    """With the rock wall's 152 bodies (boxes) and the vertical ladder's cylinders, the
+    column-block computation equals every body's signed_distance at the shape centres."""
+    from scenes import make_scene
+
+    m = talos.model
+    d = m.createData()
+    for scene in (make_scene("rock_wall", seed=2), make_scene("vertical_ladder")):
+        checker = CollisionChecker(talos, scene.bodies)
+        for seed in range(3):
+            pin.forwardKinematics(m, d, _perturbed(talos, seed, 0.4))
+            _, c = checker._joint_frames(d)
+            sd = checker._centre_body_distances(c)
+            assert sd.shape == (len(c), len(scene.bodies))
+            for k, b in enumerate(scene.bodies):
+                np.testing.assert_allclose(sd[:, k], b.signed_distance(c)[0], rtol=0, atol=1e-12)
+
+
+def test_bodies_near_equals_measuring_every_body(talos):
+    """The bounding-sphere prefilter of bodies_near drops only bodies farther than the
+    distance: the same indices as every body's signed_distance, for touching, penetrating
+    (negative distance) and distant query points; no bodies, no indices."""
+    from scenes import make_scene
+
+    scene = make_scene("rock_wall", seed=4)
+    checker = CollisionChecker(talos, scene.bodies)
+    rng = np.random.default_rng(0)
+    found = 0
+    for k in range(120):
+        cand = scene.candidates[k * 7 % len(scene.candidates)]
+        pts = cand.position + rng.normal(size=(5, 3)) * 0.05
+        for dist in (0.01, 0.0, -0.01, 0.1):
+            every = [
+                i
+                for i, b in enumerate(scene.bodies)
+                if float(np.min(b.signed_distance(pts)[0])) <= dist
+            ]
+            assert checker.bodies_near(pts, dist) == every
+            found += len(every)
+    assert found > 500  # the points do touch rocks: the test compares non-empty lists
+    assert CollisionChecker(talos, ()).bodies_near(np.zeros((1, 3)), 1.0) == []
+
+
 def test_small_steps_without_gap_refresh_find_every_close_pair(talos):
     """Along small steps (an IK's iterates), where the bounding gaps are not recomputed at
     every call (collision.GAP_REFRESH), pairs() still finds every pair closer than the
