@@ -789,7 +789,17 @@ def rock_wall(
         R_world = R if i < k or not lean else R_lean @ R  # footholds stay level
         b.body(Box(size=(s, s, s), position=leaned((x, y, z)), rotation=R_world, name=f"rock{i}"))
 
-    # faces: centre, normal, label per rock
+    # faces: centre, normal, label per rock. A body is measured only where its bounding
+    # sphere can reach (a signed distance is never below the distance to that sphere), so
+    # the faces kept are those of measuring every body, at a fraction of the cost.
+    body_pos = np.array([o.position for o in b.bodies])
+    body_rad = np.array([o.bounding_radius for o in b.bodies])
+
+    def within(point, reach):
+        """Indices of the bodies whose bounding sphere comes within ``reach`` of ``point``."""
+        gap = np.sqrt(((body_pos - point) ** 2).sum(axis=1)) - body_rad
+        return np.flatnonzero(gap <= reach + 1e-9).tolist()
+
     for i in range(n_rocks):
         bi = first_rock + i
         cube = b.bodies[bi]
@@ -797,7 +807,8 @@ def rock_wall(
         normals = np.vstack([cube.rotation.T, -cube.rotation.T])[[0, 3, 1, 4, 2, 5]]
         centres = cube.position + h * normals
         keep = normals @ wall_normal <= max_into_wall
-        for j, other in enumerate(b.bodies):
+        for j in within(cube.position, 2 * h):
+            other = b.bodies[j]
             if j == bi or not keep.any():
                 continue
             if np.linalg.norm(other.position - cube.position) > other.bounding_radius + 2 * h:
@@ -827,8 +838,8 @@ def rock_wall(
             off, lx, ly = hold
             sole = centres[f] + R[:, :2] @ off
             if any(
-                other.signed_distance(sole)[0][0] < min_clearance
-                for j, other in enumerate(b.bodies)
+                b.bodies[j].signed_distance(sole)[0][0] < min_clearance
+                for j in within(sole, min_clearance)
                 if j != bi
             ):
                 continue
