@@ -220,7 +220,7 @@ def eroded_hull(points: np.ndarray, margin: float) -> np.ndarray:
     return corners[ConvexHull(corners).vertices]
 
 
-def _write_hull_stl(path: Path, points: np.ndarray) -> None:
+def _hull_stl(points: np.ndarray) -> bytes:
     """A binary STL of the convex hull of ``points`` [m] (outward triangle normals)."""
     hull = ConvexHull(points)
     tri = points[hull.simplices]  # (T, 3, 3)
@@ -230,20 +230,17 @@ def _write_hull_stl(path: Path, points: np.ndarray) -> None:
     tri[flip] = tri[flip][:, [0, 2, 1]]
     record = np.zeros(len(tri), dtype=[("n", "<f4", 3), ("v", "<f4", (3, 3)), ("attr", "<u2")])
     record["n"], record["v"] = normal, tri
-    with open(path, "wb") as f:
-        f.write(b"brlv eroded hull".ljust(80, b" "))
-        f.write(np.uint32(len(tri)).tobytes())
-        f.write(record.tobytes())
+    return b"brlv eroded hull".ljust(80, b" ") + np.uint32(len(tri)).tobytes() + record.tobytes()
 
 
 @lru_cache(maxsize=512)
-def _eroded_mesh_hull(path: str, scale: tuple[float, float, float], margin: float) -> np.ndarray:
-    """:func:`eroded_hull` of a mesh file's vertices (loaded as Pinocchio does, with coal),
-    scaled, in the mesh frame [m]; read-only, cached per file, scale and margin."""
+def _eroded_mesh_stl(path: str, scale: tuple[float, float, float], margin: float) -> bytes:
+    """The binary STL of :func:`eroded_hull` of a mesh file's vertices (loaded as Pinocchio
+    does, with coal), scaled, in the mesh frame [m]; cached per file, scale and margin: the
+    hulls are built once per process, not at every world's load (they were 0.34 s of a
+    0.63 s Talos world)."""
     mesh = coal.MeshLoader().load(path, np.array(scale, dtype=float))
-    out = eroded_hull(np.asarray(mesh.vertices(), dtype=float), margin)
-    out.setflags(write=False)
-    return out
+    return _hull_stl(eroded_hull(np.asarray(mesh.vertices(), dtype=float), margin))
 
 
 def eroded_mesh_urdf(text: str, directory: str | Path, margin: float = URDF_HULL_MARGIN) -> str:
@@ -270,7 +267,7 @@ def eroded_mesh_urdf(text: str, directory: str | Path, margin: float = URDF_HULL
         key = (m.group(1), scale)
         if key not in written:
             out = directory / f"eroded_hull_{len(written)}.stl"
-            _write_hull_stl(out, _eroded_mesh_hull(m.group(1), scale, float(margin)))
+            out.write_bytes(_eroded_mesh_stl(m.group(1), scale, float(margin)))
             written[key] = str(out)
         return f'<mesh filename="{written[key]}"/>'
 
