@@ -52,7 +52,7 @@ import numpy as np
 import pinocchio as pin
 from scipy.spatial import ConvexHull, QhullError
 
-from planner.geometry import Box, Cylinder
+from planner.geometry import Box, Cylinder, sphere_gaps
 from planner.robot import Robot, robots_dir
 
 DISTAL_JOINTS = {"hand": 1, "foot": 2}
@@ -532,8 +532,7 @@ class CollisionChecker:
         pts = np.atleast_2d(np.asarray(points, dtype=float))
         if not len(self.bodies):
             return []
-        centre = np.sqrt(((pts[:, None, :] - self._bpos[None]) ** 2).sum(axis=2)).min(axis=0)
-        maybe = np.flatnonzero(centre - self._brad <= distance + 1e-9)
+        maybe = np.flatnonzero(sphere_gaps(pts, self._bpos, self._brad) <= distance + 1e-9)
         return [
             int(i)
             for i in maybe

@@ -36,6 +36,16 @@ def check_rotation(rotation: Any, name: str = "rotation", tol: float = 1e-6) -> 
     return R
 
 
+def sphere_gaps(points: np.ndarray, centres: np.ndarray, radii: np.ndarray) -> np.ndarray:
+    """Distance [m] from the nearest of ``points`` (N, 3) to each sphere ``(centres (B, 3),
+    radii (B,))``, negative inside, shape (B,), world frame. With a body's bounding sphere it
+    is a lower bound of the body's signed distance to the points (inside the body too), so
+    bodies whose gap exceeds a distance need not be measured."""
+    pts = np.atleast_2d(np.asarray(points, dtype=float))
+    d = np.sqrt(((pts[:, None, :] - np.asarray(centres)[None]) ** 2).sum(axis=2)).min(axis=0)
+    return d - radii
+
+
 def rotation_about(axis: str, angle: float) -> np.ndarray:
     """Rotation matrix of ``angle`` [rad] about the world ``axis`` ('x', 'y' or 'z')."""
     c, s = np.cos(angle), np.sin(angle)

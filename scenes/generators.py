@@ -28,7 +28,7 @@ import numpy as np
 
 from planner.contact import F0_HAND_LADDER, F_CST_FOOT, F_CST_HAND, TFMLimits
 from planner.exceptions import InvalidInput, SceneError
-from planner.geometry import Body, Box, Cylinder, rotation_about
+from planner.geometry import Body, Box, Cylinder, rotation_about, sphere_gaps
 from scenes.params import check_params
 from scenes.scene import Candidate, Scene, contact_rotation
 
@@ -797,8 +797,7 @@ def rock_wall(
 
     def within(point, reach):
         """Indices of the bodies whose bounding sphere comes within ``reach`` of ``point``."""
-        gap = np.sqrt(((body_pos - point) ** 2).sum(axis=1)) - body_rad
-        return np.flatnonzero(gap <= reach + 1e-9).tolist()
+        return np.flatnonzero(sphere_gaps(point, body_pos, body_rad) <= reach + 1e-9).tolist()
 
     for i in range(n_rocks):
         bi = first_rock + i

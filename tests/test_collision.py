@@ -440,6 +440,27 @@ def test_bodies_near_equals_measuring_every_body(talos):
     assert CollisionChecker(talos, ()).bodies_near(np.zeros((1, 3)), 1.0) == []
 
 
+def test_sphere_gaps_bound_the_signed_distance_inside_and_outside():
+    """The gap to a body's bounding sphere never exceeds the body's signed distance, for
+    points outside, near and inside boxes and cylinders; with several points it is the
+    nearest point's gap."""
+    from planner.geometry import sphere_gaps
+
+    rng = np.random.default_rng(3)
+    bodies = _bodies()
+    centres = np.array([b.position for b in bodies])
+    radii = np.array([b.bounding_radius for b in bodies])
+    pts = centres[rng.integers(len(bodies), size=400)] + rng.normal(size=(400, 3)) * 0.2
+    for p in pts:
+        gaps = sphere_gaps(p, centres, radii)
+        for b, g in zip(bodies, gaps, strict=True):
+            assert g <= b.signed_distance(p)[0][0] + 1e-12
+    many = sphere_gaps(pts[:5], centres, radii)
+    np.testing.assert_array_equal(
+        many, np.min([sphere_gaps(p, centres, radii) for p in pts[:5]], axis=0)
+    )
+
+
 def test_small_steps_without_gap_refresh_find_every_close_pair(talos):
     """Along small steps (an IK's iterates), where the bounding gaps are not recomputed at
     every call (collision.GAP_REFRESH), pairs() still finds every pair closer than the
