@@ -254,6 +254,12 @@ class ContactState:
 F_CST_SCALINGS = ("mass", "literal")
 
 
+def check_f_cst_scaling(value) -> None:
+    """Raise :class:`InvalidInput` unless ``value`` is one of :data:`F_CST_SCALINGS`."""
+    if value not in F_CST_SCALINGS:
+        raise InvalidInput("f_cst_scaling", value, f"must be one of {F_CST_SCALINGS}")
+
+
 def contact_from_candidate(limb: str, candidate, robot_mass: float, f_cst_scaling: str = "mass"):
     """A :class:`ContactState` for ``limb`` on a scene candidate.
 
@@ -272,8 +278,7 @@ def contact_from_candidate(limb: str, candidate, robot_mass: float, f_cst_scalin
     """
     if limb not in LIMBS:
         raise LimbNotFound(limb, LIMBS)
-    if f_cst_scaling not in F_CST_SCALINGS:
-        raise InvalidInput("f_cst_scaling", f_cst_scaling, f"must be one of {F_CST_SCALINGS}")
+    check_f_cst_scaling(f_cst_scaling)
     if not (is_real(robot_mass) and 0 < robot_mass < np.inf):
         raise InvalidInput("robot_mass", robot_mass, "must be finite and positive [kg]")
     limits = candidate.limits

@@ -65,7 +65,7 @@ from planner.connector import (
     segment_timing,
     transition_key,
 )
-from planner.contact import F_CST_SCALINGS, ContactState, contact_from_candidate
+from planner.contact import ContactState, check_f_cst_scaling, contact_from_candidate
 from planner.exceptions import InfeasibleStance, InvalidInput, PlannerError
 from planner.ik import solve_ik
 from planner.optimizer import (
@@ -256,10 +256,7 @@ class SequencerConfig:
         g = self.goal_height
         if g is not None and not (is_real(g) and np.isfinite(g)):
             raise InvalidInput("goal_height", g, "must be None or a finite number")
-        if self.f_cst_scaling not in F_CST_SCALINGS:
-            raise InvalidInput(
-                "f_cst_scaling", self.f_cst_scaling, f"must be one of {F_CST_SCALINGS}"
-            )
+        check_f_cst_scaling(self.f_cst_scaling)
         if not isinstance(self.start_stance, str) or not self.start_stance:
             raise InvalidInput("start_stance", self.start_stance, "must be a stance name")
         for name in _BOOL_FIELDS:
